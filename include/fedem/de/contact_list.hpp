@@ -1,0 +1,43 @@
+#pragma once
+/// Persistent contact lists (STYLE §6, §7). Each entry is a candidate pair found by the
+/// neighbour search within the Verlet skin; it carries its history across steps and across
+/// rebuilds (merged by pair key), and writes its output into its own slot so the per-particle
+/// sum can run race-free in a fixed order.
+#include <vector>
+
+#include "fedem/core/types.hpp"
+#include "fedem/de/contact_law.hpp"
+
+namespace fedem::de {
+
+struct ContactList {
+  // Per contact: the pair, sorted by (a, b) after every rebuild.
+  std::vector<Index> a;                  ///< particle index (sphere A)
+  std::vector<Index> b;                  ///< particle index (sphere B) or wall index
+  std::vector<ContactHistory> history;   ///< per contact, carried across steps and rebuilds
+  // Per contact outputs of the current step (zero when not touching).
+  std::vector<Vec3> force;               ///< force on A [N]
+  std::vector<Vec3> torque_a;            ///< moment on A about its centre [N m]
+  std::vector<Vec3> torque_b;            ///< moment on B about its centre [N m]
+  std::vector<double> normal_stiffness;  ///< K_N of the contact, 0 when not touching [N/m]
+
+  [[nodiscard]] Index size() const { return static_cast<Index>(a.size()); }
+  /// Number of pairs actually touching (K_N > 0) at the last force evaluation.
+  [[nodiscard]] Index active_count() const;
+  void clear();
+
+  /// Replace the pairs by `new_a`/`new_b` (sorted by (a, b)), keeping the history of pairs
+  /// present in both (a linear merge of two sorted lists).
+  void rebuild(std::vector<Index>&& new_a, std::vector<Index>&& new_b);
+};
+
+/// For each particle, the contacts that touch it (CSR), so per-particle sums run in a fixed
+/// order: entry = (contact << 1) | side, side 0 when the particle is A, 1 when it is B.
+struct ContactAdjacency {
+  std::vector<Index> offset;  ///< size particles + 1
+  std::vector<Index> entry;
+
+  void build(const ContactList& contacts, Index particle_count);
+};
+
+}  // namespace fedem::de

@@ -1,0 +1,127 @@
+#pragma once
+/// The discrete element solver: spheres, walls, persistent contacts, damped leapfrog.
+///
+/// One step (Solver::step) is
+///   begin_step()      rebuild the neighbour lists when a particle or wall has moved half the skin
+///   compute_forces()  contact forces of every pair and wall contact, summed per particle
+///   integrate()       Cundall-damped leapfrog of free particles (gravity added here)
+///   advance_walls()   prescribed and servo wall motion
+/// Code that couples other forces in (the FE interface) calls the phases itself and adds its
+/// forces to particles().force / torque between compute_forces() and integrate().
+#include <string>
+#include <vector>
+
+#include "fedem/core/types.hpp"
+#include "fedem/de/contact_list.hpp"
+#include "fedem/de/material.hpp"
+#include "fedem/de/neighbor_search.hpp"
+#include "fedem/de/particles.hpp"
+#include "fedem/de/time_step.hpp"
+#include "fedem/de/wall.hpp"
+
+namespace fedem::de {
+
+struct SolverSettings {
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);  ///< [m/s²]
+  double local_damping = 0.2;            ///< Cundall's λ in [0, 1) (Tables 1 and 2: 0.2)
+  double time_step = 0.0;                ///< fixed Δt [s]; 0 = automatic from the bound
+  double time_step_safety = 0.3;         ///< automatic Δt = safety × bound, in (0, 1]
+  double skin = 0.0;                     ///< Verlet skin [m]; 0 = 0.4 × smallest radius
+  double max_overlap_ratio = 0.5;        ///< instability: overlap / smaller radius above this
+  double max_step_travel_ratio = 0.2;    ///< instability: |v| Δt / r above this
+};
+
+/// Contact counts and the largest overlap of the last force evaluation.
+struct ContactStatistics {
+  Index pair_contacts = 0;      ///< touching particle-particle pairs
+  Index wall_contacts = 0;      ///< touching particle-wall pairs
+  double max_overlap_ratio = 0; ///< max Δ_N / min(r_A, r_B)
+};
+
+class Solver {
+ public:
+  explicit Solver(SolverSettings settings = {});
+
+  // ---- Scene set-up -------------------------------------------------------------------------
+  MaterialTable& materials() { return materials_; }
+  [[nodiscard]] const MaterialTable& materials() const { return materials_; }
+  ParticleSet& particles() { return particles_; }
+  [[nodiscard]] const ParticleSet& particles() const { return particles_; }
+  std::vector<Wall>& walls() { return walls_; }
+  [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
+  SolverSettings& settings() { return settings_; }
+  [[nodiscard]] const SolverSettings& settings() const { return settings_; }
+  Index add_wall(const Wall& w);
+
+  /// Check the scene, choose the contact law (with or without rolling), build the lists and
+  /// choose Δt. Call after set-up and after any change of particles, radii or materials.
+  void initialize();
+  /// Sort particles along a cell-ordered curve for memory locality (before initialize()).
+  void sort_particles_spatially();
+  /// Radii or positions were changed by hand: rebuild lists and Δt at the next step.
+  void invalidate_neighbors() { needs_rebuild_ = true; }
+
+  // ---- Stepping -----------------------------------------------------------------------------
+  void step();
+  void run(long steps);
+  void begin_step();
+  void compute_forces();
+  void integrate();
+  void advance_walls();
+
+  // ---- State and measurements ---------------------------------------------------------------
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] long step_count() const { return steps_; }
+  [[nodiscard]] double time_step() const { return dt_; }
+  [[nodiscard]] const TimeStepReport& time_step_report() const { return dt_report_; }
+  [[nodiscard]] bool rolling_enabled() const { return rolling_; }
+  [[nodiscard]] double skin() const { return skin_; }
+  [[nodiscard]] long rebuild_count() const { return rebuilds_; }
+  [[nodiscard]] const ContactList& pair_contacts() const { return pairs_; }
+  [[nodiscard]] const ContactList& wall_contacts() const { return wall_pairs_; }
+  [[nodiscard]] const ContactStatistics& contact_statistics() const { return stats_; }
+
+  /// Unbalanced-force ratio (YADE): mean |resultant force| over free particles divided by
+  /// the mean |F_N + F_T| over touching contacts (pair and wall). 0 when nothing touches.
+  [[nodiscard]] double unbalanced_force_ratio() const;
+  /// Translational plus rotational kinetic energy [J] (half-step velocities).
+  [[nodiscard]] double kinetic_energy() const;
+  /// Mean number of touching contacts per particle, walls excluded (2 C / N).
+  [[nodiscard]] double coordination_number() const;
+  /// Hash of the positions' bit patterns (bitwise-identity checks).
+  [[nodiscard]] std::uint64_t state_checksum() const;
+
+ private:
+  template <Rolling R> void compute_pair_forces();
+  template <Rolling R> void compute_wall_forces();
+  void rebuild_neighbors();
+  void update_time_step();
+  [[noreturn]] void fail(const std::string& symptom) const;
+
+  SolverSettings settings_;
+  MaterialTable materials_;
+  ParticleSet particles_;
+  std::vector<Wall> walls_;
+
+  CellGrid grid_;
+  ContactList pairs_;
+  ContactList wall_pairs_;
+  ContactAdjacency adjacency_;
+  std::vector<Vec3> position_at_build_;
+  std::vector<Vec3> wall_point_at_build_;
+  std::vector<Index> build_a_, build_b_;
+
+  bool initialized_ = false;
+  bool rolling_ = false;
+  bool needs_rebuild_ = true;
+  double skin_ = 0.0;
+  double dt_ = 0.0;
+  TimeStepReport dt_report_;
+  double time_ = 0.0;
+  long steps_ = 0;
+  long rebuilds_ = 0;
+  double max_travel2_ = 0.0;  // max |x − x_build|² since the last build
+  ContactStatistics stats_;
+};
+
+}  // namespace fedem::de

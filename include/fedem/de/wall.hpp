@@ -1,0 +1,54 @@
+#pragma once
+/// Rigid plane walls: fixed, moving at a prescribed velocity, or servo-controlled to hold a
+/// target normal stress over an area (the pullout box's air bags, a triaxial cell).
+#include <cmath>
+#include <string>
+
+#include "fedem/core/types.hpp"
+
+namespace fedem::de {
+
+enum class WallControl {
+  kFixed,     ///< does not move
+  kVelocity,  ///< moves at `velocity`
+  kServo,     ///< moves along its normal to hold `target_stress`
+};
+
+/// An infinite plane. Particles live on the side its normal points to.
+///
+/// Contact stiffness: a wall takes the particle's radius as its own in Eq. 5 (as YADE's
+/// wall-sphere geometry does), so with equal moduli K_N = E r.
+struct Wall {
+  std::string name;
+  Vec3 point = Vec3::Zero();        ///< a point of the plane [m]
+  Vec3 normal = Vec3::UnitZ();      ///< unit normal pointing into the sample
+  int material = 0;                 ///< id in the MaterialTable (friction 0: frictionless)
+  WallControl control = WallControl::kFixed;
+  Vec3 velocity = Vec3::Zero();     ///< prescribed velocity (kVelocity), current velocity otherwise [m/s]
+
+  // Servo control (kServo). Each step the wall moves along its normal by
+  //   Δ = γ (σ_target − σ) A / K_wall,  |Δ| ≤ v_max Δt,
+  // K_wall the summed normal stiffness of its contacts: γ = 1 would cancel the stress error
+  // in one step if the sample were a set of parallel springs (YADE's stress controller rule).
+  double target_stress = 0.0;       ///< compressive normal stress to hold [Pa]
+  double area = 0.0;                ///< area the stress acts on [m²]
+  double servo_relaxation = 0.3;    ///< γ in (0, 1]
+  double max_speed = 0.05;          ///< v_max [m/s]
+
+  // Measured each step (read-only for users).
+  Vec3 force = Vec3::Zero();        ///< total force the particles exert on the wall [N]
+  double contact_stiffness = 0.0;   ///< Σ K_N over its contacts [N/m]
+  int contact_count = 0;
+  Vec3 displacement = Vec3::Zero(); ///< since the wall was created [m]
+
+  /// Compressive normal stress on the wall over `area` [Pa] (0 if no area is set).
+  [[nodiscard]] double normal_stress() const { return area > 0.0 ? -force.dot(normal) / area : 0.0; }
+  /// Relative stress error |σ − σ_target| / σ_target of a servo wall.
+  [[nodiscard]] double stress_error() const {
+    return target_stress > 0.0 ? std::abs(normal_stress() - target_stress) / target_stress : 0.0;
+  }
+  /// Signed distance of a point from the plane, positive on the sample side [m].
+  [[nodiscard]] double distance(const Vec3& x) const { return (x - point).dot(normal); }
+};
+
+}  // namespace fedem::de

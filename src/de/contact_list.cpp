@@ -1,0 +1,48 @@
+#include "fedem/de/contact_list.hpp"
+
+#include <algorithm>
+
+namespace fedem::de {
+
+Index ContactList::active_count() const {
+  return static_cast<Index>(std::count_if(normal_stiffness.begin(), normal_stiffness.end(),
+                                          [](double k) { return k > 0.0; }));
+}
+
+void ContactList::clear() { *this = ContactList{}; }
+
+void ContactList::rebuild(std::vector<Index>&& new_a, std::vector<Index>&& new_b) {
+  const std::size_t n = new_a.size();
+  std::vector<ContactHistory> new_history(n);
+  // Both lists are sorted by (a, b): merge, carrying the history of surviving pairs.
+  std::size_t old = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    while (old < a.size() && (a[old] < new_a[k] || (a[old] == new_a[k] && b[old] < new_b[k]))) ++old;
+    if (old < a.size() && a[old] == new_a[k] && b[old] == new_b[k]) new_history[k] = history[old];
+  }
+  a = std::move(new_a);
+  b = std::move(new_b);
+  history = std::move(new_history);
+  force.assign(n, Vec3::Zero());
+  torque_a.assign(n, Vec3::Zero());
+  torque_b.assign(n, Vec3::Zero());
+  normal_stiffness.assign(n, 0.0);
+}
+
+void ContactAdjacency::build(const ContactList& contacts, Index particle_count) {
+  offset.assign(static_cast<std::size_t>(particle_count) + 1, 0);
+  for (Index c = 0; c < contacts.size(); ++c) {
+    ++offset[static_cast<std::size_t>(contacts.a[c]) + 1];
+    ++offset[static_cast<std::size_t>(contacts.b[c]) + 1];
+  }
+  for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
+  entry.resize(static_cast<std::size_t>(offset.back()));
+  std::vector<Index> fill(offset.begin(), offset.end() - 1);
+  // Contacts in increasing order: each particle's entries come out sorted by contact index.
+  for (Index c = 0; c < contacts.size(); ++c) {
+    entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(contacts.a[c])]++)] = c << 1;
+    entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(contacts.b[c])]++)] = (c << 1) | 1;
+  }
+}
+
+}  // namespace fedem::de

@@ -1,0 +1,25 @@
+# fedem_add_test(NAME <name> SOURCES <files...> LABELS <kind> <module> [LIBS <targets...>])
+# One executable per test file group; every test of it is one CTest entry via gtest discovery.
+include(GoogleTest)
+function(fedem_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LABELS;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE fedem::fedem GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  fedem_set_warnings(${T_NAME})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Each test folder lists its own files; folders appear as the modules land.
+foreach(kind unit verification stability regression)
+  foreach(module de fe coupling io cli)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${module}/CMakeLists.txt)
+      add_subdirectory(${kind}/${module})
+    endif()
+  endforeach()
+endforeach()
+add_subdirectory(install)

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(fedem_consumer LANGUAGES CXX)
+find_package(fedem REQUIRED)
+add_executable(fedem_consumer main.cpp)
+target_link_libraries(fedem_consumer PRIVATE fedem::fedem)
