@@ -1,0 +1,2 @@
+target_sources(fedem PRIVATE
+  mesh.cpp)
