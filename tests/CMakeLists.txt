@@ -14,7 +14,21 @@ function(fedem_add_test)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# Each test folder lists its own files; folders appear as the modules land.
+# fedem_add_test_folder(KIND <kind> MODULE <module> [LIBS <targets...>])
+# Every *_test.cpp file of the calling folder becomes one executable, test_<kind>_<module>_<file>,
+# labelled with the kind and the module, so adding a test is adding a file.
+function(fedem_add_test_folder)
+  cmake_parse_arguments(F "" "KIND;MODULE;TIMEOUT" "LIBS" ${ARGN})
+  file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  foreach(_src ${_tests})
+    get_filename_component(_name ${_src} NAME_WE)
+    fedem_add_test(NAME test_${F_KIND}_${F_MODULE}_${_name} SOURCES ${_src}
+                   LABELS ${F_KIND} ${F_MODULE} LIBS ${F_LIBS} TIMEOUT ${F_TIMEOUT})
+  endforeach()
+endfunction()
+
+# Each test folder has a CMakeLists.txt calling fedem_add_test_folder; folders appear as the
+# modules land.
 foreach(kind unit verification stability regression)
   foreach(module de fe coupling io cli)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${module}/CMakeLists.txt)

@@ -1,7 +1,2 @@
-target_sources(fedem PRIVATE
-  contact_list.cpp
-  material.cpp
-  neighbor_search.cpp
-  particles.cpp
-  solver.cpp
-  time_step.cpp)
+file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+target_sources(fedem PRIVATE ${_sources})

@@ -1,2 +1,2 @@
-target_sources(fedem PRIVATE
-  mesh.cpp)
+file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+target_sources(fedem PRIVATE ${_sources})

@@ -2,7 +2,8 @@
 add_library(fedem_io)
 add_library(fedem::io ALIAS fedem_io)
 set_target_properties(fedem_io PROPERTIES EXPORT_NAME io)
-target_sources(fedem_io PRIVATE sample_text.cpp)
+file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+target_sources(fedem_io PRIVATE ${_sources})
 target_link_libraries(fedem_io PUBLIC fedem::fedem PRIVATE yaml-cpp hdf5::hdf5)
 fedem_set_warnings(fedem_io)
 install(TARGETS fedem_io EXPORT fedemIoTargets

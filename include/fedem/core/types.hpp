@@ -1,6 +1,7 @@
 #pragma once
 /// Basic numeric types shared by every fedem module. SI units throughout.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <cstdint>
 
 namespace fedem {

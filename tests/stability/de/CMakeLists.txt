@@ -1,0 +1,1 @@
+fedem_add_test_folder(KIND stability MODULE de)
