@@ -28,7 +28,7 @@ int MaterialTable::add(const Material& m) {
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b)
       pairs[static_cast<std::size_t>(a * n + b)] =
-          (a < n_old && b < n_old) ? pair(a, b) : mix(materials_[static_cast<std::size_t>(a)], materials_[static_cast<std::size_t>(b)]);
+          (a < n_old && b < n_old) ? pairs_[static_cast<std::size_t>(a * n_old + b)] : mix(materials_[static_cast<std::size_t>(a)], materials_[static_cast<std::size_t>(b)]);
   pairs_ = std::move(pairs);
   return n - 1;
 }

@@ -18,13 +18,15 @@ struct TimeStepReport {
   [[nodiscard]] double ratio() const { return bound > 0.0 ? step / bound : 0.0; }
 };
 
-/// Gershgorin-type bound 2/√λ_max of the linearised contact network [s].
+/// Upper bound on λ_max(M⁻¹K) of the linearised contact network, returned as 2/√λ_max [s].
 ///
-/// For particle i with contacts c: λ_i = max( 2 Σ_c (K_N + K_T) / m_i,
-///                                           2 Σ_c (K_T r_i (r_i + r_j) + K_r) / I_i ),
-/// exact for the normal mode of two equal spheres (λ = 2 K_N/m). A particle without contacts
-/// counts one contact with an equal sphere of its own material (K_N = E r, Eq. 5), so a
-/// loose sample gets a finite bound. Contact stiffnesses are those of the last force
+/// Each contact c of particle i contributes w_c [max(K_N/m_i, K_T (1/m_i + r_i²/I_i)) + K_r/I_i],
+/// w_c = 2 for a particle pair and 1 for a wall, and λ_max ≤ max_i Σ_c of these (a block-
+/// diagonal majorant of K; proof in time_step.cpp). Exact for the normal mode of two equal
+/// spheres (λ = 2 K_N/m) and for their tangential mode (λ = 7 K_T/m). A wall contact uses the
+/// largest α and α β_r the particle's material has with any material. A particle without
+/// contacts counts one contact with an equal sphere of its own material (K_N = E r, Eq. 5), so
+/// a loose sample gets a finite bound. Contact stiffnesses are those of the last force
 /// evaluation (ContactList::normal_stiffness).
 double critical_time_step(const ParticleSet& particles, const MaterialTable& materials,
                           const ContactList& pair_contacts, const ContactList& wall_contacts);

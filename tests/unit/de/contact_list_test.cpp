@@ -1,0 +1,76 @@
+#include "fedem/de/contact_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+using fedem::Index;
+using fedem::Vec3;
+using namespace fedem::de;
+
+namespace {
+
+/// A history that identifies its pair (a, b).
+ContactHistory tagged(Index a, Index b) {
+  ContactHistory h;
+  h.shear_force = Vec3(a, b, 1.0);
+  h.rolling_angle = Vec3(0.0, a + 0.5, b + 0.5);
+  h.normal = Vec3::UnitX();
+  return h;
+}
+
+}  // namespace
+
+TEST(ContactList, RebuildKeepsTheHistoryOfSurvivingPairs) {
+  ContactList list;
+  list.rebuild({0, 0, 1, 2, 5}, {1, 3, 2, 7, 6});
+  for (Index c = 0; c < list.size(); ++c) list.history[static_cast<std::size_t>(c)] = tagged(list.a[c], list.b[c]);
+
+  // (0,3) and (5,6) end; (0,2), (1,4), (3,4), (6,9) start; (0,1), (1,2), (2,7) survive.
+  list.rebuild({0, 0, 0, 1, 1, 2, 3, 6}, {1, 2, 3, 2, 4, 7, 4, 9});
+  ASSERT_EQ(list.size(), 8);
+  const std::vector<bool> survives{true, false, true, true, false, true, false, false};
+  for (Index c = 0; c < list.size(); ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    const ContactHistory& h = list.history[k];
+    if (survives[k]) {
+      EXPECT_EQ(h.shear_force, tagged(list.a[k], list.b[k]).shear_force) << "pair " << c;
+      EXPECT_EQ(h.rolling_angle, tagged(list.a[k], list.b[k]).rolling_angle) << "pair " << c;
+      EXPECT_EQ(h.normal, Vec3::UnitX());
+    } else {
+      EXPECT_EQ(h.shear_force, Vec3::Zero()) << "new pair " << c << " starts without history";
+      EXPECT_EQ(h.normal, Vec3::Zero());
+    }
+  }
+  // Per-step outputs are reset to "not touching" and sized with the list.
+  EXPECT_EQ(list.force.size(), 8u);
+  EXPECT_EQ(list.torque_b.size(), 8u);
+  EXPECT_EQ(list.active_count(), 0);
+}
+
+TEST(ContactList, RebuildToEmptyAndBack) {
+  ContactList list;
+  list.rebuild({1}, {2});
+  list.history[0] = tagged(1, 2);
+  list.rebuild({}, {});
+  EXPECT_EQ(list.size(), 0);
+  list.rebuild({1}, {2});
+  EXPECT_EQ(list.history[0].shear_force, Vec3::Zero());  // a pair that left the list forgets
+}
+
+TEST(ContactAdjacency, ListsEachParticlesContactsInContactOrder) {
+  ContactList list;
+  list.rebuild({0, 0, 1, 2}, {1, 3, 3, 3});
+  ContactAdjacency adj;
+  adj.build(list, 5);
+  ASSERT_EQ(adj.offset.size(), 6u);
+  auto entries = [&](Index i) {
+    return std::vector<Index>(adj.entry.begin() + adj.offset[static_cast<std::size_t>(i)],
+                              adj.entry.begin() + adj.offset[static_cast<std::size_t>(i) + 1]);
+  };
+  EXPECT_EQ(entries(0), (std::vector<Index>{0 << 1, 1 << 1}));
+  EXPECT_EQ(entries(1), (std::vector<Index>{(0 << 1) | 1, 2 << 1}));
+  EXPECT_EQ(entries(2), (std::vector<Index>{3 << 1}));
+  EXPECT_EQ(entries(3), (std::vector<Index>{(1 << 1) | 1, (2 << 1) | 1, (3 << 1) | 1}));
+  EXPECT_TRUE(entries(4).empty());
+}
