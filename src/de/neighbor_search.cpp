@@ -20,12 +20,14 @@ void CellGrid::find_pairs(const std::vector<Vec3>& positions, const std::vector<
 
   Vec3 lo = positions[0], hi = positions[0];
   double r_max = 0.0;
+  double coordinate_sum = 0.0;  // NaN or inf if any coordinate is: min/max alone skip NaNs
   for (Index i = 0; i < n; ++i) {
     lo = lo.cwiseMin(positions[static_cast<std::size_t>(i)]);
     hi = hi.cwiseMax(positions[static_cast<std::size_t>(i)]);
+    coordinate_sum += positions[static_cast<std::size_t>(i)].sum();
     r_max = std::max(r_max, radii[static_cast<std::size_t>(i)]);
   }
-  if (!lo.allFinite() || !hi.allFinite())
+  if (!std::isfinite(coordinate_sum) || !lo.allFinite() || !hi.allFinite())
     throw InstabilityError("neighbour search: a particle position is not finite (the run went unstable)");
 
   // A cell holds the largest interaction distance, so neighbours are in the 27 cells around.
