@@ -35,7 +35,7 @@ struct Motion {
 
 /// Ramp tan θ from 0 to `tan_theta` over `ramp` seconds, then hold it for `hold` seconds.
 Motion on_incline(double tan_theta, double friction, double beta_r, double eta_r, double ramp, double hold) {
-  test::use_one_thread_for_tiny_scene();
+  test::use_one_thread_for_small_scene();
   SolverSettings st;
   st.local_damping = 0.0;
   st.gravity = Vec3(0.0, 0.0, -kG);

@@ -16,7 +16,7 @@ using fedem::Vec3;
 using namespace fedem::de;
 
 TEST(RollingResistance, RollingSphereStopsWithItsMomentCappedAtEq9) {
-  test::use_one_thread_for_tiny_scene();
+  test::use_one_thread_for_small_scene();
   const double g = 9.81, r = 0.005, eta_r = 0.1, beta_r = 0.05, friction = 0.54, alpha = 0.1;  // Table 1
   SolverSettings st;
   st.local_damping = 0.0;

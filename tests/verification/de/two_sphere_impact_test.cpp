@@ -31,7 +31,7 @@ struct Impact {
 /// step chosen so that ω dt = omega_dt.
 Impact collide(double r_a, double e_a, double r_b, double e_b, double damping, double omega_dt) {
   const double kn = 2.0 * e_a * r_a * e_b * r_b / (e_a * r_a + e_b * r_b);  // Eq. 5
-  test::use_one_thread_for_tiny_scene();
+  test::use_one_thread_for_small_scene();
   SolverSettings st;
   st.gravity = Vec3::Zero();
   st.local_damping = damping;
