@@ -25,7 +25,11 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
                                           facets.vertex(c.facet, 2));
     const Vec3 gap = centre - c.closest.point;
     c.distance = gap.norm();
-    c.outside = gap.dot(facets.normal(c.facet)) >= 0.0;
+    // Behind the surface only when the closest point is inside a face and the centre is on
+    // the inner side of its plane. A closest point on an edge or vertex means the centre is
+    // outside: from inside a solid the nearest surface point lies on a face (on a convex solid
+    // always), and an open patch (a junction's top and bottom) has no inside at its rim.
+    c.outside = c.closest.region != TriangleRegion::kFace || gap.dot(facets.normal(c.facet)) >= 0.0;
   }
 
   // Unit direction from p to the centre; the facet normal when the centre lies on the facet.
@@ -33,16 +37,16 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
     return c.distance > 0.0 ? Vec3((centre - c.closest.point) / c.distance) : facets.normal(c.facet);
   };
   // Contact against candidate c: pushed out along the direction if outside, back if behind.
-  auto make = [&](const Candidate& c) {
+  auto make = [&](const Candidate& c, bool behind) {
     FacetContact k;
     k.patch = c.patch;
     k.facet = c.facet;
     k.quad = FacetSet::facet_quad(c.facet);
     k.region = c.closest.region;
     k.facet_point = c.closest.point;
-    k.behind = !c.outside;
-    k.normal = c.outside ? direction(c) : Vec3(-direction(c));
-    k.overlap = c.outside ? radius - c.distance : radius + c.distance;
+    k.behind = behind;
+    k.normal = behind ? Vec3(-direction(c)) : direction(c);
+    k.overlap = behind ? radius + c.distance : radius - c.distance;
     return k;
   };
 
@@ -63,8 +67,12 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
     const Candidate& b = candidates_[best];
 
     FacetContact k;
-    if (side.squaredNorm() == 0.0 || (b.outside && direction(b).dot(side) > 0.0)) {
-      k = make(b);  // a new contact, or the sphere is still on the side it was on
+    if (side.squaredNorm() == 0.0) {
+      // A new contact: the centre must be within r of the surface (a centre deep inside a
+      // member, more than r behind its nearest face, is not a contact).
+      if (b.distance < radius) k = make(b, !b.outside);
+    } else if (b.outside && direction(b).dot(side) > 0.0) {
+      k = make(b, false);  // the sphere is still on the side it was on
     } else {
       // The centre is behind the surface or has passed through the member: take the facets that
       // face the side the sphere came from.
@@ -73,7 +81,9 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
         if (facets.normal(candidates_[i].facet).dot(side) > 0.0 &&
             (facing == end || candidates_[i].distance < candidates_[facing].distance))
           facing = i;
-      k = make(facing == end ? b : candidates_[facing]);
+      // Behind is judged against the stored side: the centre is past the facing surface.
+      const Candidate& c = facing == end ? b : candidates_[facing];
+      k = make(c, (centre - c.closest.point).dot(side) < 0.0);
     }
     if (k.overlap > 0.0) out.push_back(k);
     begin = end;

@@ -32,12 +32,16 @@
 ///
 /// ## Side history (no slipping through a thin member)
 /// Each contact returns its normal, and the caller hands it back on the next step as the side
-/// the sphere is on (PatchSide). When the centre is behind the surface of the closest facet
-/// ((x − p)·n_facet < 0), or when the closest direction points against the stored side (the
-/// centre has passed through a member thinner than the step's travel), the contact is taken
-/// against the facets that face the stored side (n_facet · side > 0), and the sphere is pushed
-/// back out the way it came: n = −(x − p)/d, Δ_N = r + d. Without a stored side (a new
-/// contact) a centre behind the surface is pushed out through the nearest facet.
+/// the sphere is on (PatchSide). The centre is behind the surface when its closest point lies
+/// inside a facet's face and (x − p)·n_facet < 0 (a closest point on an edge or vertex always
+/// means outside: from inside a solid the nearest surface point is on a face, and an open patch,
+/// such as a junction whose sides are all shared with ribs, has no inside at its rim). When the
+/// centre is behind, or when the closest direction points against the stored side (the centre
+/// has passed through a member thinner than the step's travel), the contact is taken against
+/// the facets that face the stored side (n_facet · side > 0), and the sphere is pushed back out
+/// the way it came: n = −(x − p)/d, Δ_N = r + d. A new contact (no stored side) needs d < r; a
+/// new contact whose centre is already behind the surface is pushed out through the nearest
+/// face.
 ///
 /// ## Contact point and Eq. 12
 /// p lies on a facet of a quad; its natural coordinates (ξ, η) on the bilinear quad face (from
