@@ -105,9 +105,11 @@ GeogridParams pullout_ss1_geogrid() {
   p.transverse_count = 19;
   p.longitudinal_thickness = p.transverse_thickness = p.junction_thickness = 0.76e-3;
   // Analytic first estimate (tensile_stiffness_estimate): n_L b t = J W / E
-  // = 285.6e3 × 0.3 / 2.8e9 = 30.6 mm², b = 30.6 / (8 × 0.76) = 5.03 mm; see docs/geogrid.md.
-  p.longitudinal_width = 5.03e-3;
-  p.transverse_width = 5.03e-3;
+  // = 285.6e3 × 0.3 / 2.8e9 = 30.6 mm², b = 30.6 / (8 × 0.76) = 5.03 mm. On this mesh the
+  // transverse ribs stiffen the junctions and the FE gives 319 kN/m with b = 5.03 mm; b = 4.53 mm
+  // gives 285.8 kN/m (docs/geogrid.md, tests/verification/fe/tensile_index_test.cpp).
+  p.longitudinal_width = 4.53e-3;
+  p.transverse_width = 4.53e-3;
   p.elements_across = 1;
   p.elements_along = 4;
   return p;
@@ -120,9 +122,10 @@ GeogridParams footing_ss0_geogrid() {
   p.longitudinal_count = 11;
   p.transverse_count = 21;
   p.longitudinal_thickness = p.transverse_thickness = p.junction_thickness = 0.76e-3;
-  // n_L b t = 182e3 × 0.3 / 1.4e9 = 39.0 mm², b = 39.0 / (11 × 0.76) = 4.66 mm.
-  p.longitudinal_width = 4.66e-3;
-  p.transverse_width = 4.66e-3;
+  // Analytic first estimate: n_L b t = 182e3 × 0.3 / 1.4e9 = 39.0 mm², b = 39.0 / (11 × 0.76)
+  // = 4.66 mm; the FE on this mesh gives 194 kN/m with it, and 182.2 kN/m with b = 4.38 mm.
+  p.longitudinal_width = 4.38e-3;
+  p.transverse_width = 4.38e-3;
   p.elements_across = 1;
   p.elements_along = 4;
   return p;

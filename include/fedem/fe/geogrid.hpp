@@ -28,10 +28,12 @@
 /// Rib dimensions of the presets (the paper gives none; see docs/geogrid.md): one thickness of
 /// 0.76 mm for ribs and junctions (the minimum rib thickness of Tensar's BX1100/SS-1 data sheet;
 /// the paper's "over 1300 finite elements" and "20,000 interface elements" for the pullout grid
-/// match one element through a uniform thickness). The rib width is then set so that the in-air
-/// tensile index test with the paper's modulus gives the product stiffness: 285.6 kN/m at 3 % for
-/// SS-1 with E = 2.8 GPa, 182 kN/m at 2 % for SS-0 with E = 1.4 GPa
-/// (tests/verification/fe/tensile_index_test.cpp).
+/// match one element through a uniform thickness). The rib width (the same for both rib
+/// directions) is then set so that the in-air tensile index test on the preset mesh, with the
+/// paper's modulus, gives the product stiffness: b = 4.53 mm for SS-1 (E = 2.8 GPa, 285.6 kN/m at
+/// 3 %) and b = 4.38 mm for SS-0 (E = 1.4 GPa, 182 kN/m at 2 %); the analytic estimate
+/// E n_L b t / W alone would give 5.03 and 4.66 mm, the difference being the stiffening of the
+/// junctions by the transverse ribs on this mesh (tests/verification/fe/tensile_index_test.cpp).
 #include "fedem/core/types.hpp"
 #include "fedem/fe/mesh.hpp"
 
@@ -43,9 +45,9 @@ struct GeogridParams {
   double width = 0.3;                   ///< extent along y (transverse members) [m]
   int longitudinal_count = 8;           ///< number of longitudinal members n_L (along x)
   int transverse_count = 19;            ///< number of transverse members n_T (along y)
-  double longitudinal_width = 5.0e-3;   ///< plan width (along y) of a longitudinal rib [m]
+  double longitudinal_width = 4.53e-3;  ///< plan width (along y) of a longitudinal rib [m]
   double longitudinal_thickness = 0.76e-3;  ///< thickness (along z) of a longitudinal rib [m]
-  double transverse_width = 5.0e-3;     ///< plan width (along x) of a transverse rib [m]
+  double transverse_width = 4.53e-3;    ///< plan width (along x) of a transverse rib [m]
   double transverse_thickness = 0.76e-3;    ///< thickness (along z) of a transverse rib [m]
   /// Junction plan size along x and y [m]; each at least the width of the rib crossing that way
   /// (junction_length ≥ transverse_width, junction_width ≥ longitudinal_width). Zero means
