@@ -14,6 +14,8 @@
 ///     |  ----J-----J-----J----   <- longitudinal member 0
 ///     +----------------------> x   (clamp at x = 0, far end at x = length)
 ///
+/// Pulling the grid out of the soil moves the clamp towards −x (away from the grid), which puts
+/// the longitudinal members in tension.
 /// Members are evenly pitched and centred in their pitch: longitudinal member j sits at
 /// y_j = (j + ½) width / n_L and transverse member i at x_i = (i + ½) length / n_T, so the
 /// longitudinal members end in stubs at x = 0 and x = length and the transverse members in stubs at
