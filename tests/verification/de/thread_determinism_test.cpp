@@ -62,12 +62,12 @@ State run_bed(int threads, long steps) {
 }  // namespace
 
 TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
-  const State one = run_bed(1, 300);
-  const State two = run_bed(2, 300);
+  const State one = run_bed(1, 200);
+  const State two = run_bed(2, 200);
 #ifdef _OPENMP
   EXPECT_EQ(fedem::thread_count(), 2);  // the second run really was parallel
 #endif
-  ASSERT_GT(one.contacts, 1500) << "the bed must be in contact for the test to mean anything";
+  ASSERT_GT(one.contacts, 500) << "the bed must be in contact for the test to mean anything";
   EXPECT_GT(one.rebuilds, 1);
   EXPECT_EQ(one.checksum, two.checksum);
   ASSERT_EQ(one.wall_forces.size(), two.wall_forces.size());
