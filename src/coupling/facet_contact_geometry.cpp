@@ -10,6 +10,7 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
                                   std::span<const Index> candidates, std::span<const PatchSide> sides,
                                   std::vector<FacetContact>& out) {
   out.clear();
+  had_side_.clear();
   candidates_.clear();
   for (Index f : candidates) candidates_.push_back(
         {facets.facet_patch(f), f, {Vec3::Zero(), Vec3::Zero(), TriangleRegion::kFace}, 0.0, false});
@@ -85,36 +86,49 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
       const Candidate& c = facing == end ? b : candidates_[facing];
       k = make(c, (centre - c.closest.point).dot(side) < 0.0);
     }
-    if (k.overlap > 0.0) out.push_back(k);
+    if (k.overlap > 0.0) {
+      out.push_back(k);
+      had_side_.push_back(side.squaredNorm() > 0.0);
+    }
     begin = end;
   }
 
   // Seams between patches: drop a contact whose point lies on another touched patch that is
-  // closer (smaller r − Δ_N, lower patch on a tie). Decisions use the full set, then compact.
+  // closer (larger Δ_N, lower patch on a tie); it is dropped in favour of the closest such patch.
+  // Decisions use the full set, then compact.
   if (out.size() >= 2) {
     const double on_surface_tol = 1e-9 * radius;  // far above the round-off of a shared edge
-    dropped_.assign(out.size(), 0);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      for (std::size_t j = 0; j < out.size() && !dropped_[i]; ++j) {
-        if (j == i) continue;
-        const bool j_closer = out[j].overlap > out[i].overlap ||
-                              (out[j].overlap == out[i].overlap && out[j].patch < out[i].patch);
-        if (!j_closer) continue;
-        for (const Candidate& c : candidates_) {
-          if (c.patch != out[j].patch) continue;
-          const Vec3 q = closest_point_on_triangle(out[i].facet_point, facets.vertex(c.facet, 0),
-                                                   facets.vertex(c.facet, 1), facets.vertex(c.facet, 2))
-                             .point;
-          if ((q - out[i].facet_point).squaredNorm() <= on_surface_tol * on_surface_tol) {
-            dropped_[i] = 1;
-            break;
-          }
-        }
+    auto closer = [&](std::size_t j, std::size_t i) {
+      return out[j].overlap > out[i].overlap || (out[j].overlap == out[i].overlap && out[j].patch < out[i].patch);
+    };
+    auto on_patch = [&](const Vec3& p, Index patch) {
+      for (const Candidate& c : candidates_) {
+        if (c.patch != patch) continue;
+        const Vec3 q =
+            closest_point_on_triangle(p, facets.vertex(c.facet, 0), facets.vertex(c.facet, 1), facets.vertex(c.facet, 2))
+                .point;
+        if ((q - p).squaredNorm() <= on_surface_tol * on_surface_tol) return true;
       }
+      return false;
+    };
+    dropped_by_.assign(out.size(), -1);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      for (std::size_t j = 0; j < out.size(); ++j)
+        if (j != i && closer(j, i) && (dropped_by_[i] < 0 || closer(j, static_cast<std::size_t>(dropped_by_[i]))) &&
+            on_patch(out[i].facet_point, out[j].patch))
+          dropped_by_[i] = static_cast<Index>(j);
+    // Seam handover: a contact with history dropped in favour of a new one (the sphere has just
+    // crossed onto that patch) passes its history on. Follow the chain to the surviving contact
+    // (keys strictly decrease along it, so it ends).
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (dropped_by_[i] < 0 || !had_side_[i]) continue;
+      auto j = static_cast<std::size_t>(dropped_by_[i]);
+      while (dropped_by_[j] >= 0) j = static_cast<std::size_t>(dropped_by_[j]);
+      if (!had_side_[j] && out[j].inherits_from < 0) out[j].inherits_from = out[i].patch;
     }
     std::size_t kept = 0;
     for (std::size_t i = 0; i < out.size(); ++i)
-      if (!dropped_[i]) out[kept++] = out[i];
+      if (dropped_by_[i] < 0) out[kept++] = out[i];
     out.resize(kept);
   }
 

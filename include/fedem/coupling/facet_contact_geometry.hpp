@@ -28,7 +28,10 @@
 /// closer to the centre (a smaller r − Δ_N; the lower patch id on a tie): that closest point is
 /// then not a local minimum of the distance over the whole surface, so without the rule the
 /// sphere would feel a second, spurious contact at the seam. Exactly one of the two survives on
-/// the seam itself, with the same p, Δ_N and n as the other would have had.
+/// the seam itself, with the same p, Δ_N and n as the other would have had. When the sphere
+/// crosses a seam, the new patch's contact names the old one (FacetContact::inherits_from) so the
+/// caller hands the tangential history over; within a patch the contact, and its history, simply
+/// continue from facet to facet.
 ///
 /// ## Side history (no slipping through a thin member)
 /// Each contact returns its normal, and the caller hands it back on the next step as the side
@@ -86,6 +89,10 @@ struct FacetContact {
   double xi = 0.0, eta = 0.0; ///< natural coordinates of p on the quad face
   bool natural_converged = false;   ///< false: (ξ, η) is the sub-triangle estimate
   bool behind = false;        ///< the centre is behind the surface and is being pushed back
+  /// A new contact that replaces, across a seam, the contact the sphere had with this patch id
+  /// at the previous step: the caller moves that contact's history (tangential force, rolling
+  /// angle) here, so the history follows the sphere from member to member. −1: none.
+  Index inherits_from = -1;
 };
 
 /// Finds the contacts of one sphere; holds scratch buffers so repeated calls do not allocate
@@ -107,7 +114,8 @@ class SphereFacetNarrowPhase {
     bool outside;  // (x − p) · n_facet ≥ 0
   };
   std::vector<Candidate> candidates_;
-  std::vector<char> dropped_;
+  std::vector<char> had_side_;     // per tentative contact: its patch had a stored side
+  std::vector<Index> dropped_by_;  // per tentative contact: the seam contact that replaces it
 };
 
 /// Contact parameters of a sphere-facet contact (Eqs. 5, 6, 9, 10): the facet takes the

@@ -214,9 +214,19 @@ TEST(FacetContactPaths, FlushSeamBetweenTwoMembersGivesOneContact) {
   const double r = 0.3;
   PathRunner run(s);
   const auto path = segment(Vec3(0.5, 0.45, 0.45), Vec3(1.5, 0.55, 0.45), 1000);
+  Index previous_patch = -1;
+  int handovers = 0;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const auto& c = run.step(path[i], r);
     ASSERT_EQ(c.size(), 1u) << "step " << i << " x = " << path[i].x();
+    // The contact that takes over at the seam names the one it replaces (history handover).
+    if (previous_patch >= 0 && c[0].patch != previous_patch) {
+      EXPECT_EQ(c[0].inherits_from, previous_patch);
+      ++handovers;
+    } else {
+      EXPECT_EQ(c[0].inherits_from, -1);
+    }
+    previous_patch = c[0].patch;
     EXPECT_NEAR(c[0].overlap, 0.05, 1e-12);
     EXPECT_LT((c[0].normal - Vec3::UnitZ()).norm(), 1e-12);
     const fe::MemberTag under = s.facet_member(c[0].facet);
@@ -227,6 +237,7 @@ TEST(FacetContactPaths, FlushSeamBetweenTwoMembersGivesOneContact) {
       EXPECT_EQ(under, fe::MemberTag::kJunction);
     }
   }
+  EXPECT_EQ(handovers, 1);
 }
 
 TEST(FacetContactPaths, ConcaveCornerBetweenTwoMembersGivesTwoContacts) {
@@ -311,14 +322,22 @@ TEST(FacetContactPaths, GeogridRibIntoJunctionAndApertureCorner) {
   {
     PathRunner run(s);
     std::set<fe::MemberTag> met;
+    Index previous_patch = -1;
+    int handovers = 0;
     for (const Vec3& x : segment(Vec3(0.03, 0.1, top + 0.012), Vec3(0.17, 0.1, top + 0.012), 700)) {
       const auto& c = run.step(x, r);
       ASSERT_EQ(c.size(), 1u) << "x = " << x.x();
+      if (previous_patch >= 0 && c[0].patch != previous_patch) {
+        EXPECT_EQ(c[0].inherits_from, previous_patch);
+        ++handovers;
+      }
+      previous_patch = c[0].patch;
       EXPECT_NEAR(c[0].overlap, 0.003, 1e-12);
       EXPECT_LT((c[0].normal - Vec3::UnitZ()).norm(), 1e-12);
       met.insert(s.facet_member(c[0].facet));
     }
     EXPECT_EQ(met, (std::set<fe::MemberTag>{fe::MemberTag::kLongitudinal, fe::MemberTag::kJunction}));
+    EXPECT_EQ(handovers, 2) << "rib segment -> junction -> next rib segment";
   }
   // In the aperture corner at (0.12, 0.12): 0.012 from the longitudinal rib's side (y = 0.12)
   // and 0.014 from the transverse rib's side (x = 0.12), at mid-thickness.
