@@ -1,13 +1,11 @@
 #include "fedem/fe/gmsh_reader.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <istream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -60,7 +58,6 @@ class Lines {
 
   const std::string& line() const { return line_; }
   long line_number() const { return line_no_; }
-  std::size_t token_count() const { return tokens_.size(); }
   std::string_view token(std::size_t k) const { return tokens_[k]; }
   bool at_end_of_line() const { return pos_ >= tokens_.size(); }
 

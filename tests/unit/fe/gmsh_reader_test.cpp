@@ -102,6 +102,12 @@ TEST(GmshReader, ScalesLengthsAndSkipsUnknownSections) {
   EXPECT_EQ(m.nodes[11], Vec3(2e-3, 1e-3, 1e-3));
 }
 
+TEST(GmshReader, SkipsParametricCoordinates) {
+  // The stray node in a parametric surface block: "x y z u v".
+  const Mesh m = read_text(edit(kBlock, "0 1 0 1\n99\n5 5 5\n", "2 1 1 1\n99\n5 5 5 0.25 0.5\n"));
+  EXPECT_EQ(m.node_count(), 12);
+}
+
 TEST(GmshReader, UnnamedGroupIsNamedByDimensionAndTag) {
   const Mesh m = read_text(edit(kBlock, "3 1 \"grid\"\n", "3 7 \"other\"\n"));
   EXPECT_EQ(m.element_sets.at("3_1"), (std::vector<Index>{0, 1}));
