@@ -31,7 +31,8 @@ struct TensileResult {
   double stiffness;      ///< J [N/m]
 };
 
-TensileResult pull(const GeogridParams& params, const ElasticMaterial& material, double strain) {
+TensileResult pull(const GeogridParams& params, const ElasticMaterial& material, double strain,
+                   Hex8Formulation formulation = Hex8Formulation::kStandard) {
   TensileResult r{make_geogrid(params), {}, {}, 0.0, 0.0, 0.0};
   const Mesh& m = r.mesh;
   const Eigen::Index n = 3 * static_cast<Eigen::Index>(m.node_count());
@@ -40,7 +41,7 @@ TensileResult pull(const GeogridParams& params, const ElasticMaterial& material,
   for (const Hex8& h : m.elements) {
     Hex8Coordinates x;
     for (int a = 0; a < 8; ++a) x.col(a) = m.nodes[static_cast<std::size_t>(h[static_cast<std::size_t>(a)])];
-    const Hex8Matrix k = hex8_stiffness(x, material.elasticity_matrix());
+    const Hex8Matrix k = hex8_stiffness(x, material.elasticity_matrix(), formulation);
     for (int a = 0; a < 24; ++a)
       for (int b = 0; b < 24; ++b)
         triplets.emplace_back(3 * h[static_cast<std::size_t>(a / 3)] + a % 3, 3 * h[static_cast<std::size_t>(b / 3)] + b % 3,
@@ -111,7 +112,6 @@ TEST(TensileIndex, PulloutGridSS1MatchesProductStiffnessAt3Percent) {
   EXPECT_NEAR(r.stiffness, 285.6e3, 0.02 * 285.6e3);
   // Transverse ribs and junctions can only add stiffness to the longitudinal ribs in series.
   EXPECT_GT(r.stiffness, tensile_stiffness_estimate(p, material.young_modulus()));
-  RecordProperty("J_FE_kN_per_m", std::to_string(r.stiffness / 1e3));
   std::printf("SS-1: J_FE = %.2f kN/m, analytic (ribs only) = %.2f kN/m, clamp force = %.2f N\n",
               r.stiffness / 1e3, tensile_stiffness_estimate(p, material.young_modulus()) / 1e3, r.clamp_force);
 }
@@ -126,6 +126,20 @@ TEST(TensileIndex, FootingGridSS0MatchesProductStiffnessAt2Percent) {
   EXPECT_GT(r.stiffness, tensile_stiffness_estimate(p, material.young_modulus()));
   std::printf("SS-0: J_FE = %.2f kN/m, analytic (ribs only) = %.2f kN/m, clamp force = %.2f N\n",
               r.stiffness / 1e3, tensile_stiffness_estimate(p, material.young_modulus()) / 1e3, r.clamp_force);
+}
+
+// The rib widths hold for either element: the incompatible-modes element (which a footing case
+// may choose for bending) gives the product figures within the same band on the same mesh
+// (measured: 283.9 and 181.1 kN/m, against 285.8 and 182.2 for the plain element).
+TEST(TensileIndex, EnhancedElementGivesTheSameStiffness) {
+  const TensileResult ss1 =
+      pull(pullout_ss1_geogrid(), ElasticMaterial(2.8e9, 0.3), 0.03, Hex8Formulation::kIncompatibleModes);
+  EXPECT_NEAR(ss1.stiffness, 285.6e3, 0.02 * 285.6e3);
+  const TensileResult ss0 =
+      pull(footing_ss0_geogrid(), ElasticMaterial(1.4e9, 0.3), 0.02, Hex8Formulation::kIncompatibleModes);
+  EXPECT_NEAR(ss0.stiffness, 182.0e3, 0.02 * 182.0e3);
+  std::printf("incompatible modes: SS-1 J_FE = %.2f kN/m, SS-0 J_FE = %.2f kN/m\n", ss1.stiffness / 1e3,
+              ss0.stiffness / 1e3);
 }
 
 // At equilibrium in air the members carry the whole clamp force: at any section through the rib
