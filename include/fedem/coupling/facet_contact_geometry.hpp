@@ -35,10 +35,12 @@
 ///
 /// ## Side history (no slipping through a thin member)
 /// Each contact returns its normal, and the caller hands it back on the next step as the side
-/// the sphere is on (PatchSide). The centre is behind the surface when its closest point lies
-/// inside a facet's face and (x − p)·n_facet < 0 (a closest point on an edge or vertex always
-/// means outside: from inside a solid the nearest surface point is on a face, and an open patch,
-/// such as a junction whose sides are all shared with ribs, has no inside at its rim). When the
+/// the sphere is on (PatchSide). Without a stored side, the centre is behind the surface when
+/// its closest point lies inside a facet's face and (x − p)·n_facet < 0; a closest point on a
+/// facet edge or vertex counts as outside, so that the rim of an open patch (a junction, whose
+/// sides are all shared with ribs) never makes a false inside contact. The price: a new contact
+/// whose centre is already inside a member and projects exactly onto a facet edge or vertex is
+/// taken as outside; once a side is stored the side decides. When the
 /// centre is behind, or when the closest direction points against the stored side (the centre
 /// has passed through a member thinner than the step's travel), the contact is taken against
 /// the facets that face the stored side (n_facet · side > 0), and the sphere is pushed back out
