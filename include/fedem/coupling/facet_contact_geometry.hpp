@@ -28,14 +28,19 @@
 /// closer to the centre (a smaller r − Δ_N; the lower patch id on a tie): that closest point is
 /// then not a local minimum of the distance over the whole surface, so without the rule the
 /// sphere would feel a second, spurious contact at the seam. Exactly one of the two survives on
-/// the seam itself, with the same p, Δ_N and n as the other would have had.
+/// the seam itself, with the same p, Δ_N and n as the other would have had. When the sphere
+/// crosses a seam, the new patch's contact names the old one (FacetContact::inherits_from) so the
+/// caller hands the tangential history over; within a patch the contact, and its history, simply
+/// continue from facet to facet.
 ///
 /// ## Side history (no slipping through a thin member)
 /// Each contact returns its normal, and the caller hands it back on the next step as the side
-/// the sphere is on (PatchSide). The centre is behind the surface when its closest point lies
-/// inside a facet's face and (x − p)·n_facet < 0 (a closest point on an edge or vertex always
-/// means outside: from inside a solid the nearest surface point is on a face, and an open patch,
-/// such as a junction whose sides are all shared with ribs, has no inside at its rim). When the
+/// the sphere is on (PatchSide). Without a stored side, the centre is behind the surface when
+/// its closest point lies inside a facet's face and (x − p)·n_facet < 0; a closest point on a
+/// facet edge or vertex counts as outside, so that the rim of an open patch (a junction, whose
+/// sides are all shared with ribs) never makes a false inside contact. The price: a new contact
+/// whose centre is already inside a member and projects exactly onto a facet edge or vertex is
+/// taken as outside; once a side is stored the side decides. When the
 /// centre is behind, or when the closest direction points against the stored side (the centre
 /// has passed through a member thinner than the step's travel), the contact is taken against
 /// the facets that face the stored side (n_facet · side > 0), and the sphere is pushed back out
@@ -86,6 +91,10 @@ struct FacetContact {
   double xi = 0.0, eta = 0.0; ///< natural coordinates of p on the quad face
   bool natural_converged = false;   ///< false: (ξ, η) is the sub-triangle estimate
   bool behind = false;        ///< the centre is behind the surface and is being pushed back
+  /// A new contact that replaces, across a seam, the contact the sphere had with this patch id
+  /// at the previous step: the caller moves that contact's history (tangential force, rolling
+  /// angle) here, so the history follows the sphere from member to member. −1: none.
+  Index inherits_from = -1;
 };
 
 /// Finds the contacts of one sphere; holds scratch buffers so repeated calls do not allocate
@@ -107,7 +116,8 @@ class SphereFacetNarrowPhase {
     bool outside;  // (x − p) · n_facet ≥ 0
   };
   std::vector<Candidate> candidates_;
-  std::vector<char> dropped_;
+  std::vector<char> had_side_;     // per tentative contact: its patch had a stored side
+  std::vector<Index> dropped_by_;  // per tentative contact: the seam contact that replaces it
 };
 
 /// Contact parameters of a sphere-facet contact (Eqs. 5, 6, 9, 10): the facet takes the
