@@ -17,6 +17,7 @@ int main() {
   const double v = p.velocity[0].x();
   std::printf("velocity after impact: %g m/s\n", v);
   // Elastic: the velocity is reversed, up to the leapfrog error of a contact resolved in about
-  // five steps at the automatic step (well under 1 %).
-  return std::abs(v + 0.1) < 1e-3 ? 0 : 1;
+  // five steps at the automatic step (ω Δt = 0.6): that error depends on where within a step
+  // the contact begins and reaches ~4 % over entry phases, so allow 5 %.
+  return std::abs(v + 0.1) < 5e-3 ? 0 : 1;
 }

@@ -29,7 +29,9 @@ struct Impact {
 
 /// Spheres A (r_a, E_a) and B (r_b, E_b) approach along x at relative speed `speed`, with the
 /// step chosen so that ω dt = omega_dt.
-Impact collide(double r_a, double e_a, double r_b, double e_b, double damping, double omega_dt) {
+/// `phase` in [0, 1) shifts the initial gap by that fraction of one step's travel, which sets
+/// where within a step the contact begins.
+Impact collide(double r_a, double e_a, double r_b, double e_b, double damping, double omega_dt, double phase = 0.0) {
   const double kn = 2.0 * e_a * r_a * e_b * r_b / (e_a * r_a + e_b * r_b);  // Eq. 5
   test::use_one_thread_for_small_scene();
   SolverSettings st;
@@ -48,7 +50,8 @@ Impact collide(double r_a, double e_a, double r_b, double e_b, double damping, d
   Solver s(st);
   s.materials().add(test::grain("a", e_a, 0.5));
   s.materials().add(test::grain("b", e_b, 0.5));
-  const double gap = 1e-7, speed = 0.1;  // approach speed [m/s]
+  const double speed = 0.1;  // approach speed [m/s]
+  const double gap = 1e-7 + phase * speed * st.time_step;
   s.particles().add(Vec3(r_a + 0.5 * gap, 0.0, 0.0), r_a, ma, s.materials());
   s.particles().add(Vec3(-r_b - 0.5 * gap, 0.0, 0.0), r_b, mb, s.materials());
   s.particles().velocity[0] = Vec3(-speed * m_b / (m_a + m_b), 0.0, 0.0);  // centre of mass at rest
@@ -89,12 +92,15 @@ TEST(TwoSphereImpact, UndampedContactLastsPiSqrtMOverKAndRestoresTheSpeed) {
   // Unequal spheres and moduli exercise Eq. 5 and m*. ω dt = 0.01: leapfrog's frequency is
   // off by (ω dt)²/24 ≈ 4e-6 and the kinks at first and last touch cost O((ω dt)²) of the
   // impulse, so both errors must stay below (ω dt)² = 1e-4.
+  // The bound must hold wherever within a step the contact begins: five entry phases.
   const double omega_dt = 0.01;
-  const Impact i = collide(0.005, 1e8, 0.003, 2e8, 0.0, omega_dt);
-  const double expected = M_PI * std::sqrt(i.reduced_mass / i.kn);
-  EXPECT_NEAR(i.duration / expected, 1.0, omega_dt * omega_dt);
-  EXPECT_NEAR(i.speed_ratio, 1.0, omega_dt * omega_dt);
-  EXPECT_LT(i.momentum, 1e-12 * i.reduced_mass * 0.1);  // pair forces are equal and opposite
+  for (int phase = 0; phase < 5; ++phase) {
+    const Impact i = collide(0.005, 1e8, 0.003, 2e8, 0.0, omega_dt, 0.2 * phase);
+    const double expected = M_PI * std::sqrt(i.reduced_mass / i.kn);
+    EXPECT_NEAR(i.duration / expected, 1.0, omega_dt * omega_dt) << "phase " << phase;
+    EXPECT_NEAR(i.speed_ratio, 1.0, omega_dt * omega_dt) << "phase " << phase;
+    EXPECT_LT(i.momentum, 1e-12 * i.reduced_mass * 0.1);  // pair forces are equal and opposite
+  }
 }
 
 TEST(TwoSphereImpact, UndampedErrorsShrinkWithTheStep) {
