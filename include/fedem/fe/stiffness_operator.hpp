@@ -1,0 +1,74 @@
+#pragma once
+/// The global stiffness operator f = K u of a hex8 mesh, as an assembled sparse matrix or as an
+/// element-by-element (EBE) product. Element matrices are computed once (linear material).
+///
+/// Global dofs are node-major: dof 3n + c is component c (0 = x, 1 = y, 2 = z) of node n.
+///
+/// Both products are deterministic for any thread count: the sparse product gives each row to
+/// one thread; the EBE product writes each element's 24 local forces to that element's own slot,
+/// then every node sums the slots of its elements in a fixed (element id) order.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <vector>
+
+#include "fedem/core/types.hpp"
+#include "fedem/fe/elastic_material.hpp"
+#include "fedem/fe/hex8_element.hpp"
+#include "fedem/fe/mesh.hpp"
+
+namespace fedem::fe {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+/// How f = K u is evaluated. benchmarks/fe/stiffness_product_bench.cpp measures both on geogrid
+/// meshes; the relaxation solver uses the faster (kElementByElement, see that benchmark).
+enum class StiffnessProduct {
+  kAssembledSparse,   ///< CSR sparse matrix-vector product, one thread per row block
+  kElementByElement,  ///< gather, 24×24 element product, scatter through per-element slots
+};
+
+/// Coordinates of element e's nodes (column i = node i) [m].
+Hex8Coordinates element_coordinates(const Mesh& mesh, Index e);
+
+/// Global stiffness matrix K [N/m] assembled from the element matrices of `mesh`, computed
+/// element by element with hex8_stiffness (no sharing).
+SparseMatrix assemble_stiffness(const Mesh& mesh, const ElasticMaterial& material,
+                                Hex8Formulation formulation = Hex8Formulation::kStandard);
+
+class StiffnessOperator {
+ public:
+  /// Computes the element matrices and the assembled matrix. With share_identical_elements,
+  /// elements whose node coordinates relative to their node 0 agree to 1e-10 of the element size
+  /// (translated copies, as a generated grid is made of) share one element matrix, which keeps
+  /// the EBE product's matrices in cache. Throws InputError for a degenerate element.
+  StiffnessOperator(const Mesh& mesh, const ElasticMaterial& material, Hex8Formulation formulation,
+                    StiffnessProduct product, bool share_identical_elements = true);
+
+  /// f = K u for the full dof vectors (size dof_count()). `f` must not alias `u`.
+  void apply(const Eigen::VectorXd& u, Eigen::VectorXd& f);
+
+  [[nodiscard]] Index dof_count() const { return 3 * node_count_; }
+  [[nodiscard]] StiffnessProduct product() const { return product_; }
+  /// The assembled matrix (always built: the step bound and direct solves need it).
+  [[nodiscard]] const SparseMatrix& matrix() const { return matrix_; }
+  /// Σ_j |K_ij| for every row i of the assembled matrix [N/m] (Eq. 3).
+  [[nodiscard]] Eigen::VectorXd absolute_row_sums() const;
+  /// Number of distinct element matrices stored (element count without sharing).
+  [[nodiscard]] Index distinct_element_matrices() const { return static_cast<Index>(element_matrices_.size()); }
+
+ private:
+  void apply_sparse(const Eigen::VectorXd& u, Eigen::VectorXd& f) const;
+  void apply_element_by_element(const Eigen::VectorXd& u, Eigen::VectorXd& f);
+
+  Index node_count_ = 0;
+  StiffnessProduct product_;
+  std::vector<Hex8Matrix, Eigen::aligned_allocator<Hex8Matrix>> element_matrices_;
+  std::vector<Index> matrix_of_element_;   ///< per element: index into element_matrices_
+  std::vector<Hex8> connectivity_;
+  std::vector<Index> incidence_start_;     ///< per node: first entry in incidence_slot_ (CSR)
+  std::vector<Index> incidence_slot_;      ///< 8 e + local node, ascending e per node
+  std::vector<double> element_forces_;     ///< 24 per element: EBE output slots
+  SparseMatrix matrix_;
+};
+
+}  // namespace fedem::fe

@@ -1,0 +1,160 @@
+#include "fedem/fe/stiffness_operator.hpp"
+
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "fedem/core/error.hpp"
+
+namespace fedem::fe {
+
+namespace {
+
+using Triplet = Eigen::Triplet<double, int>;
+
+void add_element_triplets(const Hex8& conn, const Hex8Matrix& ke, std::vector<Triplet>& t) {
+  for (int a = 0; a < 8; ++a)
+    for (int i = 0; i < 3; ++i)
+      for (int b = 0; b < 8; ++b)
+        for (int j = 0; j < 3; ++j)
+          t.emplace_back(3 * conn[static_cast<std::size_t>(a)] + i, 3 * conn[static_cast<std::size_t>(b)] + j,
+                         ke(3 * a + i, 3 * b + j));
+}
+
+SparseMatrix from_triplets(Index dofs, const std::vector<Triplet>& t) {
+  SparseMatrix k(dofs, dofs);
+  k.setFromTriplets(t.begin(), t.end());
+  k.makeCompressed();
+  return k;
+}
+
+/// Shape key of an element: node coordinates relative to node 0 in units of 1e-10 × its size.
+using ShapeKey = std::array<long long, 22>;
+
+ShapeKey shape_key(const Hex8Coordinates& x) {
+  Eigen::Matrix<double, 3, 7> rel;
+  for (int i = 1; i < 8; ++i) rel.col(i - 1) = x.col(i) - x.col(0);
+  const double size = rel.cwiseAbs().maxCoeff();
+  // Quantum of the comparison: a power of two near 1e-10 × size, so equal sizes give equal quanta.
+  const double quantum = std::exp2(std::round(std::log2(1e-10 * size)));
+  ShapeKey k{};
+  for (int i = 0; i < 21; ++i) k[static_cast<std::size_t>(i)] = std::llround(rel(i % 3, i / 3) / quantum);
+  k[21] = std::llround(std::log2(quantum));
+  return k;
+}
+
+}  // namespace
+
+Hex8Coordinates element_coordinates(const Mesh& mesh, Index e) {
+  Hex8Coordinates x;
+  const Hex8& conn = mesh.elements[static_cast<std::size_t>(e)];
+  for (int i = 0; i < 8; ++i) x.col(i) = mesh.nodes[static_cast<std::size_t>(conn[static_cast<std::size_t>(i)])];
+  return x;
+}
+
+SparseMatrix assemble_stiffness(const Mesh& mesh, const ElasticMaterial& material, Hex8Formulation formulation) {
+  std::vector<Triplet> t;
+  t.reserve(static_cast<std::size_t>(mesh.element_count()) * 576);
+  for (Index e = 0; e < mesh.element_count(); ++e)
+    add_element_triplets(mesh.elements[static_cast<std::size_t>(e)],
+                         hex8_stiffness(element_coordinates(mesh, e), material.elasticity_matrix(), formulation), t);
+  return from_triplets(3 * mesh.node_count(), t);
+}
+
+StiffnessOperator::StiffnessOperator(const Mesh& mesh, const ElasticMaterial& material, Hex8Formulation formulation,
+                                     StiffnessProduct product, bool share_identical_elements)
+    : node_count_(mesh.node_count()), product_(product), connectivity_(mesh.elements) {
+  const auto ne = static_cast<std::size_t>(mesh.element_count());
+  matrix_of_element_.resize(ne);
+  std::map<ShapeKey, Index> seen;
+  for (Index e = 0; e < mesh.element_count(); ++e) {
+    const Hex8Coordinates x = element_coordinates(mesh, e);
+    if (share_identical_elements) {
+      const auto [it, inserted] = seen.try_emplace(shape_key(x), static_cast<Index>(element_matrices_.size()));
+      matrix_of_element_[static_cast<std::size_t>(e)] = it->second;
+      if (!inserted) continue;
+    } else {
+      matrix_of_element_[static_cast<std::size_t>(e)] = static_cast<Index>(element_matrices_.size());
+    }
+    try {
+      element_matrices_.push_back(hex8_stiffness(x, material.elasticity_matrix(), formulation));
+    } catch (const InputError& err) {
+      throw InputError("element " + std::to_string(e) + ": " + err.what());
+    }
+  }
+
+  std::vector<Triplet> t;
+  t.reserve(ne * 576);
+  for (std::size_t e = 0; e < ne; ++e)
+    add_element_triplets(connectivity_[e], element_matrices_[static_cast<std::size_t>(matrix_of_element_[e])], t);
+  matrix_ = from_triplets(dof_count(), t);
+
+  // Node → (element, local node) incidence in ascending element order (fixed summation order).
+  incidence_start_.assign(static_cast<std::size_t>(node_count_) + 1, 0);
+  for (const Hex8& c : connectivity_)
+    for (Index n : c) ++incidence_start_[static_cast<std::size_t>(n) + 1];
+  for (std::size_t n = 0; n < static_cast<std::size_t>(node_count_); ++n) incidence_start_[n + 1] += incidence_start_[n];
+  incidence_slot_.resize(ne * 8);
+  std::vector<Index> fill(incidence_start_.begin(), incidence_start_.end() - 1);
+  for (std::size_t e = 0; e < ne; ++e)
+    for (int a = 0; a < 8; ++a)
+      incidence_slot_[static_cast<std::size_t>(fill[static_cast<std::size_t>(connectivity_[e][static_cast<std::size_t>(a)])]++)] =
+          static_cast<Index>(8 * e) + a;
+  element_forces_.assign(ne * 24, 0.0);
+}
+
+Eigen::VectorXd StiffnessOperator::absolute_row_sums() const {
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(dof_count());
+  for (int r = 0; r < matrix_.outerSize(); ++r)
+    for (SparseMatrix::InnerIterator it(matrix_, r); it; ++it) s(r) += std::abs(it.value());
+  return s;
+}
+
+void StiffnessOperator::apply(const Eigen::VectorXd& u, Eigen::VectorXd& f) {
+  FEDEM_VERIFY(u.size() == dof_count(), "stiffness operator: displacement vector has the wrong size");
+  f.resize(dof_count());
+  if (product_ == StiffnessProduct::kAssembledSparse)
+    apply_sparse(u, f);
+  else
+    apply_element_by_element(u, f);
+}
+
+void StiffnessOperator::apply_sparse(const Eigen::VectorXd& u, Eigen::VectorXd& f) const {
+  const int rows = static_cast<int>(matrix_.outerSize());
+  const int* start = matrix_.outerIndexPtr();
+  const int* col = matrix_.innerIndexPtr();
+  const double* val = matrix_.valuePtr();
+  const double* x = u.data();
+  double* y = f.data();
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r) {
+    double s = 0.0;
+    for (int k = start[r]; k < start[r + 1]; ++k) s += val[k] * x[col[k]];
+    y[r] = s;
+  }
+}
+
+void StiffnessOperator::apply_element_by_element(const Eigen::VectorXd& u, Eigen::VectorXd& f) {
+  const auto ne = static_cast<std::ptrdiff_t>(connectivity_.size());
+  const double* x = u.data();
+  double* slots = element_forces_.data();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t e = 0; e < ne; ++e) {
+    const Hex8& c = connectivity_[static_cast<std::size_t>(e)];
+    Hex8Vector ue;
+    for (int a = 0; a < 8; ++a) ue.segment<3>(3 * a) = Eigen::Map<const Eigen::Vector3d>(x + 3 * c[static_cast<std::size_t>(a)]);
+    Eigen::Map<Hex8Vector>(slots + 24 * e).noalias() =
+        element_matrices_[static_cast<std::size_t>(matrix_of_element_[static_cast<std::size_t>(e)])] * ue;
+  }
+  const Index nn = node_count_;
+  double* y = f.data();
+#pragma omp parallel for schedule(static)
+  for (Index n = 0; n < nn; ++n) {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (Index k = incidence_start_[static_cast<std::size_t>(n)]; k < incidence_start_[static_cast<std::size_t>(n) + 1]; ++k)
+      s += Eigen::Map<const Eigen::Vector3d>(slots + 3 * incidence_slot_[static_cast<std::size_t>(k)]);
+    Eigen::Map<Eigen::Vector3d>(y + 3 * n) = s;
+  }
+}
+
+}  // namespace fedem::fe
