@@ -40,8 +40,11 @@ void check_settings(const RelaxationSettings& s, const ElasticMaterial& material
     throw InputError("relaxation settings: physical masses need a material density > 0 kg/m^3");
 }
 
+/// Below this many dofs a dof loop runs on one thread (a parallel region costs more than it saves).
+constexpr Index kParallelDofs = 16384;
+
 /// Sums over the dofs of one evaluated state (see step()).
-using StateSums = Eigen::Matrix<double, 6, 1>;  // r_f², (Kx)², P², x_fᵀ K_ff x_f, x_fᵀ M x_f, x²
+using StateSums = Eigen::Matrix<double, 6, 1>;  // r_f², (Kx)², P², v_fᵀ K Δx, v_fᵀ M v_f, x²
 
 }  // namespace
 
@@ -53,7 +56,7 @@ RelaxationSolver::RelaxationSolver(Mesh mesh, const ElasticMaterial& material, R
   const Index ndof = 3 * mesh_.node_count();
   row_sums_ = stiffness_.absolute_row_sums();
   node_stiffness_ = Eigen::VectorXd::Zero(ndof);
-  u_ = v_ = internal_ = loads_ = external_ = reactions_ = base_ = constrained_part_ = Eigen::VectorXd::Zero(ndof);
+  u_ = v_ = internal_ = previous_internal_ = loads_ = external_ = reactions_ = base_ = Eigen::VectorXd::Zero(ndof);
   free_ = Eigen::VectorXd::Ones(ndof);
   group_of_dof_.assign(static_cast<std::size_t>(ndof), -1);
   if (settings_.mass == MassKind::kPhysical) {
@@ -201,14 +204,6 @@ void RelaxationSolver::prepare() {
   if (!std::isfinite(report_.step))
     throw InputError("relaxation solver: every dof is constrained, so no automatic step exists; set time_step");
 
-  // K restricted to the constrained columns, for x_fᵀ K_ff x_f = x_fᵀ (K x − K_{:,c} x_c)_f.
-  std::vector<Eigen::Triplet<double, int>> t;
-  const SparseMatrix& k = stiffness_.matrix();
-  for (int r = 0; r < k.outerSize(); ++r)
-    for (SparseMatrix::InnerIterator it(k, r); it; ++it)
-      if (free_(it.col()) == 0.0) t.emplace_back(r, static_cast<int>(it.col()), it.value());
-  constrained_columns_ = SparseMatrix(ndof, ndof);
-  constrained_columns_.setFromTriplets(t.begin(), t.end());
   dirty_ = false;
 }
 
@@ -227,9 +222,9 @@ void RelaxationSolver::advance_constraints() {
 void RelaxationSolver::step() {
   if (dirty_) prepare();
   evaluated_state_settled_ = !any_constraint_moving();
+  previous_internal_.swap(internal_);  // keep K x^{n−1} for the adaptive damping
   stiffness_.apply(u_, internal_);
   const bool adaptive = settings_.damping == DampingKind::kAdaptive;
-  if (adaptive) constrained_part_.noalias() = constrained_columns_ * u_;
 
   const Index ndof = stiffness_.dof_count();
   const double* kx = internal_.data();
@@ -238,12 +233,13 @@ void RelaxationSolver::step() {
   const double* x = u_.data();
   const double* fr = free_.data();
   const double* m = mass_.data();
-  const double* kc = constrained_part_.data();
+  const double* kxp = previous_internal_.data();
+  const double* vv = v_.data();
   const StateSums sums = deterministic_sum<StateSums>(ndof, StateSums::Zero(), [&](std::ptrdiff_t i) {
     const double load = p[i] + pe[i];
     const double r = load - kx[i];
     StateSums s;
-    s << fr[i] * r * r, kx[i] * kx[i], load * load, fr[i] * x[i] * (kx[i] - kc[i]), fr[i] * m[i] * x[i] * x[i],
+    s << fr[i] * r * r, kx[i] * kx[i], load * load, fr[i] * vv[i] * (kx[i] - kxp[i]), fr[i] * m[i] * vv[i] * vv[i],
         x[i] * x[i];
     return s;
   });
@@ -260,9 +256,10 @@ void RelaxationSolver::step() {
 
   const double dt = report_.step;
   if (adaptive) {
-    // c = 2 ω₀, ω₀² = x_fᵀ K_ff x_f / x_fᵀ M x_f; capped at 2/Δt (beyond, the velocity factor
-    // (2 − cΔt) would change sign; the scheme stays stable but relaxes no faster).
-    const double w2 = sums(4) > 0.0 ? std::max(0.0, sums(3) / sums(4)) : 0.0;
+    // c = 2 ω₀, ω₀² = Δx_fᵀ K Δx_f / Δx_fᵀ M Δx_f with Δx = x^n − x^{n−1} = Δt v^{n−½} and
+    // K Δx = K x^n − K x^{n−1}. Capped at 2/Δt (beyond, the velocity factor (2 − cΔt) would
+    // change sign; the scheme stays stable but relaxes no faster).
+    const double w2 = sums(4) > 0.0 ? std::max(0.0, sums(3) / (dt * sums(4))) : 0.0;
     damping_ = std::min(2.0 * std::sqrt(w2), 2.0 / dt);
   } else {
     damping_ = settings_.damping_coefficient;
@@ -273,7 +270,7 @@ void RelaxationSolver::step() {
   double* xw = u_.data();
   const double* im = inv_mass_.data();
   for (std::size_t k = 0; k < constrained_dofs_.size(); ++k) constrained_old_[k] = xw[constrained_dofs_[k]];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ndof >= kParallelDofs)
   for (Index i = 0; i < ndof; ++i) {
     v[i] = a * v[i] + b * (p[i] + pe[i] - kx[i]) * im[i];
     xw[i] += dt * v[i];

@@ -12,6 +12,11 @@ namespace {
 
 using Triplet = Eigen::Triplet<double, int>;
 
+// Below these sizes a loop runs on one thread: a parallel region costs a few microseconds, more
+// than a small mesh's product. Results do not depend on it (each item writes its own slot).
+constexpr std::ptrdiff_t kParallelElements = 256;
+constexpr std::ptrdiff_t kParallelRows = 4096;
+
 void add_element_triplets(const Hex8& conn, const Hex8Matrix& ke, std::vector<Triplet>& t) {
   for (int a = 0; a < 8; ++a)
     for (int i = 0; i < 3; ++i)
@@ -126,7 +131,7 @@ void StiffnessOperator::apply_sparse(const Eigen::VectorXd& u, Eigen::VectorXd& 
   const double* val = matrix_.valuePtr();
   const double* x = u.data();
   double* y = f.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (rows >= kParallelRows)
   for (int r = 0; r < rows; ++r) {
     double s = 0.0;
     for (int k = start[r]; k < start[r + 1]; ++k) s += val[k] * x[col[k]];
@@ -138,7 +143,7 @@ void StiffnessOperator::apply_element_by_element(const Eigen::VectorXd& u, Eigen
   const auto ne = static_cast<std::ptrdiff_t>(connectivity_.size());
   const double* x = u.data();
   double* slots = element_forces_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelElements)
   for (std::ptrdiff_t e = 0; e < ne; ++e) {
     const Hex8& c = connectivity_[static_cast<std::size_t>(e)];
     Hex8Vector ue;
@@ -148,7 +153,7 @@ void StiffnessOperator::apply_element_by_element(const Eigen::VectorXd& u, Eigen
   }
   const Index nn = node_count_;
   double* y = f.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nn >= kParallelRows / 3)
   for (Index n = 0; n < nn; ++n) {
     Eigen::Vector3d s = Eigen::Vector3d::Zero();
     for (Index k = incidence_start_[static_cast<std::size_t>(n)]; k < incidence_start_[static_cast<std::size_t>(n) + 1]; ++k)

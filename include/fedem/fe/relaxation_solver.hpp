@@ -18,8 +18,12 @@
 ///  - kFictitious: M_ii = s (Δt²/4) (Σ_j |K_ij| + k_i), s = mass_scale ≥ 1 (Underwood), so the
 ///    requested Δt is stable by construction (its ratio to the bound is 1/√s).
 /// Damping c (RelaxationSettings::damping): fixed, or adaptive c = 2 ω₀ with ω₀² the Rayleigh
-/// quotient x_fᵀ K_ff x_f / x_fᵀ M_ff x_f of the current displacement of the free dofs, an
-/// estimate of the lowest mode of the loaded shape (Papadrakakis 1981, Underwood 1983).
+/// quotient Δxᵀ K Δx / Δxᵀ M Δx of the current increment Δx = x^n − x^{n−1} over the free dofs
+/// (K Δx is the change of the internal forces, so it costs no extra product). As relaxation
+/// proceeds the increment is dominated by the slowest mode still moving, so c tracks critical
+/// damping of that mode (Papadrakakis 1981; Underwood 1983 uses the same quotient with a
+/// diagonal local stiffness). On the pullout grid it converged about ten times faster than the
+/// quotient of the total displacement, which damps soft modes far above critical.
 ///
 /// Boundary conditions: constraint groups (a node set and a dof mask) held at their displacement
 /// or moved rigidly by an increment at a speed and then held (the pullout clamp); nodal loads;
@@ -55,7 +59,7 @@ enum class MassKind {
 
 enum class DampingKind {
   kFixed,     ///< c = damping_coefficient
-  kAdaptive,  ///< c = 2 √(Rayleigh quotient of the current displacement)
+  kAdaptive,  ///< c = 2 √(Rayleigh quotient of the current increment)
 };
 
 struct RelaxationSettings {
@@ -196,9 +200,8 @@ class RelaxationSolver {
   Eigen::VectorXd mass_, inv_mass_;
   Eigen::VectorXd free_;            ///< 1 at free dofs, 0 at constrained ones
   Eigen::VectorXd u_, v_, internal_, loads_, external_, reactions_;
+  Eigen::VectorXd previous_internal_;  ///< K x^{n−1} (adaptive damping)
   Eigen::VectorXd base_;            ///< constrained dofs: displacement when constrained
-  Eigen::VectorXd constrained_part_;  ///< K_{:,c} x_c (adaptive damping)
-  SparseMatrix constrained_columns_;  ///< K restricted to constrained columns
   std::vector<ConstraintGroup> groups_;
   std::vector<Index> constrained_dofs_;
   std::vector<double> constrained_old_;  ///< x^n of the constrained dofs (step workspace)
