@@ -8,7 +8,7 @@ option(FEDEM_BUILD_BENCHMARKS "Build the benchmarks" ${FEDEM_IS_TOP_LEVEL})
 option(FEDEM_BUILD_APPS "Build the command-line driver" ON)
 option(FEDEM_WITH_OPENMP "Parallelise kernels with OpenMP" ON)
 option(FEDEM_WITH_IO "Build fedem::io (YAML cases, HDF5 output)" ON)
-option(FEDEM_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
+option(FEDEM_NATIVE "Optimise for the build machine's CPU (-march=native); turn off for portable binaries" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -160,17 +160,20 @@ void Solver::compute_pair_forces() {
     const double dist2 = d.squaredNorm();
     const double reach = ri + rj;
     if (dist2 >= reach * reach) {  // not touching: the contact ends and forgets its history
-      pairs_.history[k] = ContactHistory{};
-      pairs_.force[k].setZero();
-      pairs_.torque_a[k].setZero();
-      pairs_.torque_b[k].setZero();
-      pairs_.normal_stiffness[k] = 0.0;
+      if (pairs_.normal_stiffness[k] != 0.0) {  // outputs already zero if it ended earlier
+        pairs_.history[k] = ContactHistory{};
+        pairs_.force[k].setZero();
+        pairs_.torque_a[k].setZero();
+        pairs_.torque_b[k].setZero();
+        pairs_.normal_stiffness[k] = 0.0;
+      }
       continue;
     }
     // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
     // threshold; guard the division anyway so that case reports instead of making NaNs.
-    const double dist = std::max(std::sqrt(dist2), 1e-300);
-    const Vec3 n = d / dist;  // from B (j) to A (i)
+    const double inv_dist = 1.0 / std::max(std::sqrt(dist2), 1e-300);
+    const double dist = dist2 * inv_dist;
+    const Vec3 n = d * inv_dist;  // from B (j) to A (i)
     const double overlap = reach - dist;
     const Vec3 arm_a = -(ri - 0.5 * overlap) * n;  // contact point − x_A
     const Vec3 arm_b = (rj - 0.5 * overlap) * n;   // contact point − x_B
@@ -235,10 +238,12 @@ void Solver::compute_wall_forces() {
     const double r = p.radius[i];
     const double overlap = r - w.distance(p.position[i]);
     if (overlap <= 0.0) {
-      wall_pairs_.history[k] = ContactHistory{};
-      wall_pairs_.force[k].setZero();
-      wall_pairs_.torque_a[k].setZero();
-      wall_pairs_.normal_stiffness[k] = 0.0;
+      if (wall_pairs_.normal_stiffness[k] != 0.0) {
+        wall_pairs_.history[k] = ContactHistory{};
+        wall_pairs_.force[k].setZero();
+        wall_pairs_.torque_a[k].setZero();
+        wall_pairs_.normal_stiffness[k] = 0.0;
+      }
       continue;
     }
     const Vec3& n = w.normal;

@@ -49,36 +49,39 @@ struct ContactResponse {
 /// Whether the rolling branch of Eqs. 8-10 is compiled into the law (chosen once per scene).
 enum class Rolling { kOff, kOn };
 
-/// Rotate a tangent vector `t` of the previous contact frame into the current one: tilt from
-/// the old normal to the new, twist by the mean spin about n over dt, then restore its length
-/// and remove any normal component. A pair that rotates rigidly thus keeps |F_T| and |θ_r|.
-inline Vec3 rotate_tangent(const Vec3& t, const Vec3& old_normal, const Vec3& n, double twist_angle) {
-  const double len2 = t.squaredNorm();
-  if (len2 == 0.0) return t;
-  Vec3 r = t - t.cross(old_normal.cross(n));  // tilt (first order in the small rotation)
-  r -= r.cross(twist_angle * n);                // twist about the new normal
-  r -= r.dot(n) * n;                            // exactly tangent
+/// Rotate a tangent vector `t` of the previous contact frame into the current one by the
+/// small rotation vector `axis` (tilt old normal → new normal plus twist about n), then remove
+/// any normal component and restore |t|. A pair that rotates rigidly thus keeps |F_T| and |θ_r|.
+inline Vec3 rotate_tangent(const Vec3& t, const Vec3& axis, const Vec3& n) {
+  Vec3 r = t + axis.cross(t);
+  r -= r.dot(n) * n;
   const double r2 = r.squaredNorm();
-  // r2 > 0 unless the normal flipped by ~90° in one step, which the overlap check rejects.
-  return r2 > 0.0 ? Vec3(r * std::sqrt(len2 / r2)) : Vec3::Zero();
+  // r2 = 0 for a new contact (t = 0), or if the normal turned by ~90° in one step, which the
+  // overlap check rejects as unstable.
+  if (r2 == 0.0) return Vec3::Zero();
+  const double s = t.squaredNorm() / r2;  // ≈ 1 + O(|axis|²)
+  // sqrt(s) to round-off for the small per-step rotations, exact sqrt otherwise.
+  const double scale = std::abs(s - 1.0) < 1e-6 ? 0.5 * (1.0 + s) : std::sqrt(s);
+  return scale * r;
 }
 
 /// Eqs. 4-10 for one contact. Updates `h` in place and returns the action on A.
 /// Preconditions: g.overlap > 0, |g.normal| = 1, dt > 0.
 template <Rolling R>
-inline ContactResponse contact_law(const ContactGeometry& g, const ContactParameters& p, ContactHistory& h,
-                                   double dt) {
+[[gnu::always_inline]] inline ContactResponse contact_law(const ContactGeometry& g, const ContactParameters& p,
+                                                          ContactHistory& h, double dt) {
   const Vec3& n = g.normal;
-  const bool is_new = h.normal.squaredNorm() == 0.0;
-  const Vec3 old_n = is_new ? n : h.normal;
-  const double twist = g.mean_spin_normal * dt;
+  // Rotation of the contact frame over the step: tilt from the stored normal to the new one
+  // (first order; zero for a new contact, whose stored normal is zero) and twist by the pair's
+  // mean spin about n.
+  const Vec3 axis = h.normal.cross(n) + (g.mean_spin_normal * dt) * n;
 
   // Normal force, Eq. 4a (no tension: overlap > 0 by precondition).
   const double fn = p.kn * g.overlap;
 
   // Tangential force, Eq. 4b: rotate the stored force into the new frame, add the increment.
   const Vec3 vt = g.relative_velocity - g.relative_velocity.dot(n) * n;
-  Vec3 ft = rotate_tangent(h.shear_force, old_n, n, twist) - p.kt * dt * vt;
+  Vec3 ft = rotate_tangent(h.shear_force, axis, n) - (p.kt * dt) * vt;
 
   // Coulomb cap, Eq. 7; the stored history is the capped value.
   const double ft_max = p.friction * fn;
@@ -91,7 +94,7 @@ inline ContactResponse contact_law(const ContactGeometry& g, const ContactParame
   if constexpr (R == Rolling::kOn) {
     // Rolling resistance, Eqs. 8-10: accumulate the rolling part of the relative rotation.
     const Vec3 wr = g.relative_spin - g.relative_spin.dot(n) * n;
-    Vec3 theta = rotate_tangent(h.rolling_angle, old_n, n, twist) + dt * wr;
+    Vec3 theta = rotate_tangent(h.rolling_angle, axis, n) + dt * wr;
     Vec3 m = -p.kr * theta;
     const double m_max = p.rolling_limit * fn;
     const double m2 = m.squaredNorm();
