@@ -58,6 +58,7 @@ configure_file(cmake/build_info.hpp.in ${PROJECT_BINARY_DIR}/include/fedem/build
 add_subdirectory(src/de)
 add_subdirectory(src/fe)
 add_subdirectory(src/coupling)
+add_subdirectory(src/scene)
 
 # ---- The I/O library: fedem::io (yaml-cpp and HDF5 stay private to it) ---------------------
 if(FEDEM_WITH_IO)

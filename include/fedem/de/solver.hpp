@@ -38,6 +38,8 @@ struct ContactStatistics {
   double max_overlap_ratio = 0; ///< max Δ_N / min(r_A, r_B)
 };
 
+struct SolverState;  // fedem/de/solver_state.hpp
+
 class Solver {
  public:
   explicit Solver(SolverSettings settings = {});
@@ -90,6 +92,12 @@ class Solver {
   [[nodiscard]] double coordination_number() const;
   /// Hash of the positions' bit patterns (bitwise-identity checks).
   [[nodiscard]] std::uint64_t state_checksum() const;
+
+  // ---- Checkpoints (fedem/de/solver_state.hpp, src/de/solver_state.cpp) -------------------
+  /// Everything stepping depends on, so that restore_state() continues bitwise identically.
+  [[nodiscard]] SolverState save_state() const;
+  /// Continue from a saved state; the materials must be those of the saved scene.
+  void restore_state(const SolverState& state);
 
  private:
   template <Rolling R> void compute_pair_forces();

@@ -103,6 +103,8 @@ struct ProfilePoint {
 using DofMask = std::array<bool, 3>;  ///< which of x, y, z a constraint holds
 inline constexpr DofMask kAllDofs{true, true, true};
 
+struct RelaxationState;  // fedem/fe/relaxation_state.hpp
+
 class RelaxationSolver {
  public:
   /// Checks the mesh (Mesh::validate), the settings and that every node belongs to an element;
@@ -175,6 +177,12 @@ class RelaxationSolver {
   [[nodiscard]] std::vector<ProfilePoint> displacement_profile(const Vec3& point, const Vec3& direction,
                                                                double tolerance) const;
   [[nodiscard]] StiffnessOperator& stiffness() { return stiffness_; }
+
+  // ---- Checkpoints (fedem/fe/relaxation_state.hpp, src/fe/relaxation_state.cpp) -----------
+  /// Everything stepping depends on beyond the mesh, material, settings and constraint sets.
+  [[nodiscard]] RelaxationState save_state() const;
+  /// Continue from a saved state; the solver must have been built and constrained as the saved one.
+  void restore_state(const RelaxationState& state);
 
  private:
   struct ConstraintGroup {

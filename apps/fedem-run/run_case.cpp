@@ -1,0 +1,303 @@
+#include "run_case.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fedem/build_info.hpp"
+#include "fedem/core/error.hpp"
+#include "fedem/core/parallel.hpp"
+#include "fedem/io/case_loader.hpp"
+#include "fedem/io/case_schema.hpp"
+#include "fedem/io/checkpoint.hpp"
+#include "fedem/io/hdf5_writer.hpp"
+#include "fedem/scene/reference_error.hpp"
+#include "fedem/scene/stage_runner.hpp"
+
+namespace po = boost::program_options;
+
+namespace fedem::app {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInterrupted = 130;
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+      continue;
+    }
+    o += c;
+  }
+  return o;
+}
+
+std::string json_number(double x) {
+  if (!std::isfinite(x)) return "null";
+  std::ostringstream o;
+  o << std::setprecision(17) << x;
+  return o.str();
+}
+
+/// Prints progress: a rewritten line on a terminal, a log line per stage otherwise.
+class ProgressPrinter {
+ public:
+  ProgressPrinter(bool quiet, bool terminal) : quiet_(quiet), terminal_(terminal), start_(Clock::now()) {}
+
+  void operator()(const scene::Progress& p) {
+    if (quiet_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - stage_start_).count();
+    if (p.finished) {
+      if (terminal_) std::cerr << "\r\033[K";
+      const scene::StageResult& r = *p.finished;
+      std::cerr << "stage " << p.stage + 1 << "/" << p.stage_count << " " << r.name << ": "
+                << (r.converged ? "converged" : "NOT CONVERGED (" + r.reason + ")") << " after " << r.steps
+                << " steps, t = " << r.end_time << " s";
+      if (p.spec) describe(std::cerr, p);
+      std::cerr << "\n";
+      stage_start_ = Clock::now();
+      first_steps_ = -1;
+      return;
+    }
+    if (!terminal_) return;
+    if (first_steps_ < 0 || p.stage_steps < first_steps_) {
+      first_steps_ = p.stage_steps;
+      stage_start_ = Clock::now();
+    }
+    const double rate = elapsed > 0.0 ? static_cast<double>(p.stage_steps - first_steps_) / elapsed : 0.0;
+    std::cerr << "\r\033[Kstage " << p.stage + 1 << "/" << p.stage_count << " " << p.spec->name << ": waiting for";
+    describe(std::cerr, p);
+    std::cerr << ", t = " << std::setprecision(4) << p.time << " s, " << std::setprecision(3) << rate << " steps/s";
+    if (rate > 0.0)
+      std::cerr << ", at most " << static_cast<long>(static_cast<double>(p.spec->limits.max_steps - p.stage_steps) / rate)
+                << " s left";
+    std::cerr << std::flush;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static void describe(std::ostream& o, const scene::Progress& p) {
+    const scene::StageTolerances& t = p.spec->tolerances;
+    o << std::setprecision(3);
+    if (p.unbalanced_force > 0.0) o << " unbalanced force " << p.unbalanced_force << " (tol " << t.unbalanced_force << ")";
+    if (p.servo_error > 0.0) o << " servo error " << p.servo_error << " (tol " << t.servo_stress << ")";
+    if (p.fe_residual > 0.0) o << " FE residual " << p.fe_residual << " (tol " << t.fe_residual << ")";
+  }
+  bool quiet_, terminal_;
+  Clock::time_point start_, stage_start_ = Clock::now();
+  long first_steps_ = -1;
+};
+
+void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<scene::StageResult>& stages) {
+  o << "\n---- summary ----\n" << std::setprecision(4);
+  o << "wall time        " << s.wall_seconds << " s\n"
+    << "CPU time         " << s.cpu_seconds << " s\n"
+    << "particles        " << s.particles << "\n"
+    << "elements         " << s.elements << "\n"
+    << "DE steps         " << s.de_steps << "\n"
+    << "FE steps         " << s.fe_steps << "\n"
+    << "stages           " << stages.size() << (s.converged ? " (all converged)" : " (NOT all converged)") << "\n";
+  for (const scene::StageResult& r : stages)
+    o << "  " << std::left << std::setw(16) << r.name << std::right << (r.converged ? " converged    " : " NOT converged")
+      << "  " << r.steps << " steps (" << r.reason << ")\n";
+  if (!s.errors.empty()) {
+    o << "reference          points     RMS abs     max abs     RMS rel     max rel\n";
+    for (const scene::ReferenceError& e : s.errors)
+      o << std::left << std::setw(18) << e.name << std::right << std::setw(7) << e.points << std::setw(12) << e.rms_abs
+        << std::setw(12) << e.max_abs << std::setw(12) << e.rms_rel << std::setw(12) << e.max_rel << "\n";
+  }
+}
+
+void write_summary_json(const std::string& path, const io::RunSummary& s, const std::vector<scene::StageResult>& stages) {
+  std::ofstream o(path);
+  if (!o) throw Error("cannot write the summary " + path);
+  o << "{\n  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n  \"cpu_seconds\": " << json_number(s.cpu_seconds)
+    << ",\n  \"particles\": " << s.particles << ",\n  \"elements\": " << s.elements << ",\n  \"de_steps\": " << s.de_steps
+    << ",\n  \"fe_steps\": " << s.fe_steps << ",\n  \"stages\": [";
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const scene::StageResult& r = stages[k];
+    o << (k ? "," : "") << "\n    {\"name\": \"" << json_escape(r.name) << "\", \"converged\": " << (r.converged ? "true" : "false")
+      << ", \"steps\": " << r.steps << ", \"end_time\": " << json_number(r.end_time) << ", \"reason\": \""
+      << json_escape(r.reason) << "\"}";
+  }
+  o << "\n  ],\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n  \"errors\": {";
+  for (std::size_t k = 0; k < s.errors.size(); ++k) {
+    const scene::ReferenceError& e = s.errors[k];
+    o << (k ? "," : "") << "\n    \"" << json_escape(e.name) << "\": {\"points\": " << e.points
+      << ", \"rms_abs\": " << json_number(e.rms_abs) << ", \"max_abs\": " << json_number(e.max_abs)
+      << ", \"rms_rel\": " << json_number(e.rms_rel) << ", \"max_rel\": " << json_number(e.max_rel) << "}";
+  }
+  o << "\n  }\n}\n";
+}
+
+}  // namespace
+
+int run_case_main(int argc, char** argv) {
+  po::options_description visible(
+      "Usage: fedem-run CASE.yaml [options]\n"
+      "Runs the staged test a case file describes and writes its HDF5 output.\n"
+      "Exit status: 0 success, 1 failed run, 2 bad input (nothing written), 130 interrupted\n"
+      "(Ctrl-C: a checkpoint is written next to the output; continue with --resume).\n"
+      "Case keys: docs/case_reference.md (or --schema-markdown).\n\nOptions");
+  std::string output, summary_path;
+  std::vector<std::string> sets;
+  int threads = -1;
+  long interrupt_at = -1;
+  visible.add_options()
+      ("help,h", "print this help and exit")
+      ("version", "print the version and build information and exit")
+      ("output,o", po::value<std::string>(&output), "output file (default: the case name with .h5, in the current folder)")
+      ("threads", po::value<int>(&threads), "OpenMP threads (overrides run.threads; 0 = OpenMP default)")
+      ("set", po::value<std::vector<std::string>>(&sets)->composing(), "override a case key: --set key.path=value (repeatable)")
+      ("check", "validate the case and the memory estimate, then exit")
+      ("resume", "continue an interrupted run from its checkpoint")
+      ("overwrite", "replace an existing output file")
+      ("summary", po::value<std::string>(&summary_path), "write the summary as JSON to FILE")
+      ("quiet,q", "no progress or summary on screen")
+      ("schema-markdown", "print the case reference (Markdown) generated from the schema and exit")
+      ("demo", po::value<std::string>(), "run a demonstration (when the build has one)");
+  po::options_description hidden;
+  hidden.add_options()("case", po::value<std::string>(), "case file")
+      ("test-interrupt-at-step", po::value<long>(&interrupt_at), "act as if interrupted after this many steps (tests)");
+  po::options_description all;
+  all.add(visible).add(hidden);
+  po::positional_options_description positional;
+  positional.add("case", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "fedem-run: " << e.what() << "\n(try --help)\n";
+    return kExitBadInput;
+  }
+  if (vm.count("help")) {
+    std::cout << visible << "\n";
+    return kExitOk;
+  }
+  if (vm.count("version")) {
+    std::cout << "fedem-run " << build::version << " (" << build::build_type << ", " << build::compiler << ")\n";
+    return kExitOk;
+  }
+  if (vm.count("schema-markdown")) {
+    std::cout << io::schema_markdown();
+    return kExitOk;
+  }
+  if (!vm.count("case")) {
+    std::cerr << "fedem-run: no case file given (try --help)\n";
+    return kExitBadInput;
+  }
+  const std::string case_path = vm["case"].as<std::string>();
+  const bool quiet = vm.count("quiet") > 0, resume = vm.count("resume") > 0, overwrite = vm.count("overwrite") > 0;
+  if (output.empty()) output = std::filesystem::path(case_path).stem().string() + ".h5";
+  if (threads < -1 || (vm.count("threads") && threads < 0)) {
+    std::cerr << "fedem-run: --threads must be >= 0\n";
+    return kExitBadInput;
+  }
+
+  bool created = false;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+  try {
+    // Checks that need no work come first: nothing is read or written before they pass.
+    const std::string checkpoint = io::checkpoint_path(output);
+    if (!vm.count("check")) {
+      if (resume && !std::filesystem::exists(checkpoint))
+        throw InputError(output + ": no checkpoint (" + checkpoint + ") to resume from");
+      if (!resume && !overwrite && std::filesystem::exists(output))
+        throw InputError(output + ": the output file exists (use --overwrite to replace it, or --resume)");
+    }
+    scene::CaseDescription c = io::load_case(case_path, sets);
+    io::check_memory(c, io::machine_memory_bytes());
+    if (vm.count("check")) {
+      if (!quiet)
+        std::cout << case_path << ": valid; " << (c.sample ? c.sample->particle_count_hint : 0) << " particles, "
+                  << (c.mesh ? c.mesh->mesh.element_count() : 0) << " elements, " << c.stages.size()
+                  << " stages, memory estimate " << std::setprecision(3) << scene::estimate_memory_bytes(c) / 1e6 << " MB\n";
+      return kExitOk;
+    }
+    io::read_sample_data(c);
+    const int n_threads = threads >= 0 ? threads : c.run.threads;
+    if (n_threads > 0) set_thread_count(n_threads);
+    scene::Scene scene(c);
+
+    std::optional<io::Checkpoint> saved;
+    std::unique_ptr<io::Hdf5Writer> writer;
+    if (resume) {
+      saved = io::read_checkpoint(checkpoint, c);
+      io::restore_checkpoint(scene, *saved);
+      writer = io::Hdf5Writer::reopen(output, scene.series(), saved->runner.records,
+                                      static_cast<int>(saved->runner.results.size()));
+    } else {
+      std::filesystem::remove(checkpoint);  // a stale checkpoint of an earlier run
+      writer = io::Hdf5Writer::create(output, c, scene.series(), overwrite);
+      created = true;
+    }
+    scene::StageRunner runner(scene, *writer, saved ? saved->runner : scene::RunnerState{});
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    ProgressPrinter printer(quiet, terminal);
+    std::signal(SIGINT, on_sigint);
+    const auto outcome = runner.run(&g_interrupted, std::ref(printer), interrupt_at);
+    std::signal(SIGINT, SIG_DFL);
+    if (outcome == scene::StageRunner::Outcome::kInterrupted) {
+      io::write_checkpoint(checkpoint, io::make_checkpoint(scene, runner.state()));
+      writer->flush();
+      std::cerr << "\nfedem-run: interrupted at stage " << runner.state().stage + 1 << "/" << c.stages.size()
+                << "; checkpoint written to " << checkpoint << " (continue with --resume)\n";
+      return kExitInterrupted;
+    }
+
+    io::RunSummary s;
+    s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    s.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    s.particles = scene.has_de() ? scene.de().particles().size() : 0;
+    s.elements = scene.has_fe() ? scene.fe().mesh().element_count() : 0;
+    s.de_steps = scene.has_de() ? scene.de().step_count() : 0;
+    s.fe_steps = scene.has_fe() ? scene.fe().step_count() : 0;
+    s.stages = static_cast<int>(runner.state().results.size());
+    s.converged = runner.all_converged();
+    for (const scene::ReferenceSpec& r : c.references)
+      s.errors.push_back(scene::reference_error(r, writer->series(r.x), writer->series(r.y)));
+    writer->write_summary(s);
+    std::filesystem::remove(checkpoint);
+    if (!quiet) print_summary(std::cout, s, runner.state().results);
+    if (!summary_path.empty()) write_summary_json(summary_path, s, runner.state().results);
+    for (std::size_t k = 0; k < runner.state().results.size(); ++k)
+      if (!runner.state().results[k].converged && c.stages[k].fatal) {
+        std::cerr << "fedem-run: stage '" << c.stages[k].name << "' did not converge and is marked fatal\n";
+        return kExitFailed;
+      }
+    return kExitOk;
+  } catch (const InputError& e) {
+    if (created) std::filesystem::remove(output);
+    std::cerr << "fedem-run: input error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InstabilityError& e) {
+    std::cerr << "\nfedem-run: the run became unstable: " << e.what() << "\n";
+    return kExitFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "\nfedem-run: error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+}  // namespace fedem::app

@@ -1,0 +1,35 @@
+#pragma once
+/// Checkpoints: the full state of an interrupted run (solver states with contact histories,
+/// walls, FE state, the stage index and counters), so that `--resume` continues bitwise
+/// identically to an uninterrupted run. Stored as HDF5 next to the output (OUT.h5.checkpoint),
+/// written through a temporary file and a rename; the case it belongs to is stored with it and
+/// must match on resume.
+#include <optional>
+#include <string>
+
+#include "fedem/de/solver_state.hpp"
+#include "fedem/fe/relaxation_state.hpp"
+#include "fedem/scene/stage_runner.hpp"
+
+namespace fedem::io {
+
+struct Checkpoint {
+  std::string case_effective;  ///< the validated case with defaults (must match on resume)
+  scene::RunnerState runner;
+  std::optional<de::SolverState> de;
+  std::optional<fe::RelaxationState> fe;
+};
+
+/// Checkpoint file of an output file.
+std::string checkpoint_path(const std::string& output_path);
+
+/// Save the state of `scene` and `runner`.
+Checkpoint make_checkpoint(const scene::Scene& scene, const scene::RunnerState& runner);
+/// Restore the solvers of `scene` (built from the same case) from `c`.
+void restore_checkpoint(scene::Scene& scene, const Checkpoint& c);
+
+void write_checkpoint(const std::string& path, const Checkpoint& c);
+/// Read the checkpoint of a run of `description`. Throws InputError if the file is missing or malformed.
+Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription& description);
+
+}  // namespace fedem::io

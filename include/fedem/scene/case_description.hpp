@@ -1,0 +1,216 @@
+#pragma once
+/// The validated, YAML-free description of a case (DESIGN §2: case file → scene description →
+/// solver objects). fedem::io::load_case fills it from a YAML file after checking it against the
+/// schema (fedem/io/case_schema.hpp); code that builds scenes in C++ fills it directly. Every
+/// quantity is SI; angles are converted to tan φ at load. Optional parts are std::optional: a
+/// part that is absent is not built (no sample: no DE solver; no mesh: no FE solver).
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fedem/core/types.hpp"
+#include "fedem/de/material.hpp"
+#include "fedem/de/wall.hpp"
+#include "fedem/fe/geogrid.hpp"
+#include "fedem/fe/relaxation_solver.hpp"
+
+namespace fedem::scene {
+
+/// Run-wide settings (`run:`).
+struct RunSettings {
+  int threads = 0;                         ///< OpenMP threads, 0 = OpenMP default
+  double time_step = 0.0;                  ///< fixed DE Δt [s]; 0 = automatic
+  double time_step_safety = 0.3;           ///< automatic DE Δt / bound, in (0, 1]
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);    ///< [m/s²]
+  double local_damping = 0.2;              ///< Cundall λ in [0, 1)
+  double skin = 0.0;                       ///< Verlet skin [m]; 0 = automatic
+  double max_memory_fraction = 0.8;        ///< refuse a case whose estimate exceeds this × RAM
+};
+
+/// Linear elastic structure material (`materials.structure:`).
+struct StructureMaterial {
+  double young_modulus = 0.0;  ///< [Pa]
+  double poisson_ratio = 0.3;  ///< [-]
+  double density = 0.0;        ///< [kg/m³] (physical masses only)
+};
+
+/// Materials (`materials:`). Wall and interface materials are contact materials of the DE law.
+struct Materials {
+  std::optional<de::Material> particle;
+  std::optional<de::Material> wall;
+  std::optional<de::Material> interface;
+  std::optional<StructureMaterial> structure;
+};
+
+enum class SampleSource { kGenerate, kText, kHdf5 };
+enum class PackingMethod { kLattice };
+enum class RadiusDistribution { kUniform, kNormal };
+
+/// A generated sample (`sample.generate:`).
+struct SampleGeneration {
+  Vec3 box_min = Vec3::Zero();  ///< [m]
+  Vec3 box_max = Vec3::Zero();  ///< [m]
+  PackingMethod method = PackingMethod::kLattice;
+  RadiusDistribution distribution = RadiusDistribution::kUniform;
+  double mean_radius = 0.0;     ///< [m]
+  double radius_spread = 0.0;   ///< uniform: half width; normal: standard deviation [m]
+  double lattice_gap = 0.05;    ///< lattice spacing = 2 r_max (1 + gap)
+  long seed = 1;
+};
+
+/// Where the particles come from (`sample:`).
+struct SampleSpec {
+  SampleSource source = SampleSource::kGenerate;
+  std::string file;                         ///< text or HDF5 sample (resolved against the case)
+  std::optional<SampleGeneration> generate;
+  long particle_count_hint = 0;             ///< counted or estimated at load (memory estimate)
+  /// A file sample's spheres, read after the memory check (io::read_sample_data) [m].
+  std::vector<Vec3> positions;
+  std::vector<double> radii;
+};
+
+/// A rigid wall (`walls[]` or the six walls of `box:`).
+struct WallSpec {
+  de::Wall wall;  ///< control, velocity, servo parameters as in de::Wall
+};
+
+/// A fixed constraint of an FE node set (`fe.fixed[]`).
+struct FixedSet {
+  std::string set;
+  fe::DofMask dofs = fe::kAllDofs;
+};
+
+/// A constant total load on an FE node set, split equally over its nodes (`fe.loads[]`).
+struct LoadedSet {
+  std::string set;
+  Vec3 force = Vec3::Zero();  ///< total [N]
+};
+
+enum class MeshSource { kGeogrid, kGmsh };
+
+/// The FE structure (`fe:`).
+struct MeshSpec {
+  MeshSource source = MeshSource::kGeogrid;
+  fe::Mesh mesh;               ///< the mesh, generated or read at load (node sets are checked against it)
+  fe::GeogridParams geogrid;
+  std::string gmsh_file;       ///< resolved against the case file
+  double length_scale = 1.0;   ///< Gmsh coordinates × this = metres
+  fe::RelaxationSettings relaxation;
+  std::vector<FixedSet> fixed;
+  std::vector<LoadedSet> loads;
+  std::string clamp_set = "clamp";  ///< node set a stage's `clamp` action moves
+};
+
+/// FE-DE coupling (`coupling:`).
+struct CouplingSpec {
+  int n_substeps = 0;  ///< DE steps per FE step; 0 = the largest stable
+};
+
+/// A wall's control for one stage (`stages[].walls[]`).
+struct WallAction {
+  std::string wall;
+  int wall_index = -1;  ///< resolved at load
+  de::WallControl control = de::WallControl::kFixed;
+  Vec3 velocity = Vec3::Zero();  ///< [m/s]
+  double stress = 0.0;           ///< servo target [Pa]
+};
+
+/// The clamp pulled by `displacement` along `direction` at `velocity`, then held.
+struct ClampAction {
+  double velocity = 0.0;      ///< [m/s]
+  double displacement = 0.0;  ///< increment of this stage [m]
+  Vec3 direction = Vec3::UnitX();
+};
+
+/// A node set moved rigidly by an increment (`stages[].prescribe[]`).
+struct PrescribeAction {
+  std::string set;
+  Vec3 displacement = Vec3::Zero();  ///< increment of this stage [m]
+  double speed = std::numeric_limits<double>::infinity();  ///< [m/s]
+};
+
+/// Footing actions (reserved for the footing protocol).
+struct FootingAction {
+  std::optional<double> pressure;  ///< [Pa]
+  std::optional<double> velocity;  ///< [m/s]
+};
+
+struct StageTolerances {
+  double unbalanced_force = 0.01;  ///< DE unbalanced-force ratio
+  double fe_residual = 1e-4;       ///< FE residual ratio
+  double servo_stress = 0.02;      ///< relative servo stress error
+};
+
+struct StageLimits {
+  long max_steps = 100000;  ///< DE steps (FE steps in an FE-only case)
+  double max_time = 0.0;    ///< simulated time of the stage [s]; 0 = no limit
+};
+
+/// One stage (`stages[]`).
+struct StageSpec {
+  std::string name;
+  std::vector<WallAction> walls;
+  std::optional<ClampAction> clamp;
+  std::vector<PrescribeAction> prescribe;
+  std::optional<FootingAction> footing;
+  StageTolerances tolerances;
+  StageLimits limits;
+  long check_every = 100;  ///< steps between convergence checks
+  bool fatal = false;      ///< not converging fails the run (exit 1)
+  bool snapshot = true;    ///< write a snapshot at the stage end
+};
+
+/// An FE displacement profile along a line, written at each stage end (`outputs.profiles[]`).
+struct ProfileSpec {
+  std::string name;
+  Vec3 point = Vec3::Zero();
+  Vec3 direction = Vec3::UnitX();
+  double tolerance = 1e-3;  ///< [m]
+};
+
+struct OutputSpec {
+  std::vector<std::string> series;  ///< empty = every series the scene provides
+  long every_steps = 1000;          ///< record interval [steps]
+  bool snapshots = true;
+  std::vector<ProfileSpec> profiles;
+};
+
+/// A reference curve: a CSV of (x, y) points compared with two recorded series.
+struct ReferenceSpec {
+  std::string name;
+  std::string file;  ///< resolved against the case file
+  std::string x;     ///< series name for x
+  std::string y;     ///< series name for y
+  std::vector<double> x_points, y_points;  ///< the curve, read at load
+};
+
+struct CaseDescription {
+  std::string source;     ///< case file path (messages)
+  std::string text;       ///< the case file as read (written to the output)
+  std::string effective;  ///< the validated case with defaults filled, as YAML
+  RunSettings run;
+  Materials materials;
+  std::optional<SampleSpec> sample;
+  std::vector<WallSpec> walls;
+  std::optional<MeshSpec> mesh;
+  std::optional<CouplingSpec> coupling;
+  std::vector<StageSpec> stages;
+  OutputSpec outputs;
+  std::vector<ReferenceSpec> references;
+};
+
+/// Name, unit and meaning of a recorded time series.
+struct SeriesInfo {
+  std::string name;
+  std::string units;
+  std::string meaning;
+};
+
+/// Every time series the described scene can record, in recording order.
+std::vector<SeriesInfo> available_series(const CaseDescription& c);
+
+/// Memory a case needs, estimated from its particle and element counts [bytes].
+double estimate_memory_bytes(const CaseDescription& c);
+
+}  // namespace fedem::scene

@@ -1,0 +1,58 @@
+#include "fedem/fe/relaxation_state.hpp"
+
+#include "fedem/core/error.hpp"
+
+namespace fedem::fe {
+
+RelaxationState RelaxationSolver::save_state() const {
+  RelaxationState s;
+  s.displacement = u_;
+  s.velocity = v_;
+  s.internal = internal_;
+  s.previous_internal = previous_internal_;
+  s.reactions = reactions_;
+  s.loads = loads_;
+  s.external = external_;
+  s.node_stiffness = node_stiffness_;
+  s.base = base_;
+  for (const ConstraintGroup& g : groups_) {
+    s.group_motion.insert(s.group_motion.end(), {g.offset.x(), g.offset.y(), g.offset.z(), g.direction.x(),
+                                                 g.direction.y(), g.direction.z(), g.remaining, g.speed});
+  }
+  s.settled = evaluated_state_settled_;
+  s.damping = damping_;
+  s.residual_ratio = residual_ratio_;
+  s.time = time_;
+  s.steps = steps_;
+  return s;
+}
+
+void RelaxationSolver::restore_state(const RelaxationState& s) {
+  const Eigen::Index n = u_.size();
+  if (s.displacement.size() != n || s.velocity.size() != n || s.group_motion.size() != 8 * groups_.size())
+    throw InputError("relaxation solver: the saved state does not match this model (dofs or constraint groups)");
+  u_ = s.displacement;
+  v_ = s.velocity;
+  internal_ = s.internal;
+  previous_internal_ = s.previous_internal;
+  reactions_ = s.reactions;
+  loads_ = s.loads;
+  external_ = s.external;
+  node_stiffness_ = s.node_stiffness;
+  base_ = s.base;
+  for (std::size_t k = 0; k < groups_.size(); ++k) {
+    const double* m = s.group_motion.data() + 8 * k;
+    groups_[k].offset = Vec3(m[0], m[1], m[2]);
+    groups_[k].direction = Vec3(m[3], m[4], m[5]);
+    groups_[k].remaining = m[6];
+    groups_[k].speed = m[7];
+  }
+  evaluated_state_settled_ = s.settled;
+  damping_ = s.damping;
+  residual_ratio_ = s.residual_ratio;
+  time_ = s.time;
+  steps_ = s.steps;
+  dirty_ = true;  // masses and bound follow from node_stiffness (prepare() is a pure function of it)
+}
+
+}  // namespace fedem::fe

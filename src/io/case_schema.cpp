@@ -1,0 +1,298 @@
+#include "fedem/io/case_schema.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace fedem::io {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr Presence R = Presence::kRequired;
+constexpr Presence O = Presence::kOptional;
+constexpr Presence D = Presence::kDefault;
+
+KeySpec section(std::string_view path, Presence p, std::string_view meaning) {
+  return {path, KeyType::kSection, p, "", "", -kInf, kInf, false, false, "", meaning};
+}
+KeySpec list(std::string_view path, Presence p, std::string_view meaning) {
+  return {path, KeyType::kList, p, "", "", -kInf, kInf, false, false, "", meaning};
+}
+KeySpec real(std::string_view path, Presence p, std::string_view def, std::string_view unit, double lo, double hi,
+             bool lo_open, bool hi_open, std::string_view meaning) {
+  return {path, KeyType::kReal, p, def, unit, lo, hi, lo_open, hi_open, "", meaning};
+}
+/// A real > 0.
+KeySpec positive(std::string_view path, Presence p, std::string_view def, std::string_view unit, std::string_view meaning) {
+  return real(path, p, def, unit, 0.0, kInf, true, false, meaning);
+}
+/// A real ≥ 0.
+KeySpec nonnegative(std::string_view path, Presence p, std::string_view def, std::string_view unit,
+                    std::string_view meaning) {
+  return real(path, p, def, unit, 0.0, kInf, false, false, meaning);
+}
+KeySpec integer(std::string_view path, Presence p, std::string_view def, double lo, double hi, std::string_view meaning) {
+  return {path, KeyType::kInt, p, def, "-", lo, hi, false, false, "", meaning};
+}
+KeySpec text(std::string_view path, Presence p, std::string_view def, std::string_view meaning) {
+  return {path, KeyType::kString, p, def, "", -kInf, kInf, false, false, "", meaning};
+}
+KeySpec choice(std::string_view path, Presence p, std::string_view def, std::string_view choices, std::string_view meaning) {
+  return {path, KeyType::kChoice, p, def, "", -kInf, kInf, false, false, choices, meaning};
+}
+KeySpec vec3(std::string_view path, Presence p, std::string_view def, std::string_view unit, std::string_view meaning) {
+  return {path, KeyType::kVec3, p, def, unit, -kInf, kInf, false, false, "", meaning};
+}
+KeySpec flag(std::string_view path, Presence p, std::string_view def, std::string_view meaning) {
+  return {path, KeyType::kBool, p, def, "", -kInf, kInf, false, false, "", meaning};
+}
+
+/// The contact-material keys shared by materials.particle, .wall and .interface.
+void add_contact_material(std::vector<KeySpec>& s, const char* const (&p)[7], std::string_view what) {
+  s.push_back(section(p[0], O, what));
+  s.push_back(positive(p[1], R, "", "Pa", "material modulus E of Eq. 5"));
+  s.push_back(real(p[2], D, "0.1", "-", 0.0, kInf, true, false, "stiffness ratio α = K_T/K_N of Eq. 6"));
+  s.push_back(real(p[3], D, "0", "deg", 0.0, 90.0, false, true,
+                   "micro friction angle φ_micro of Eq. 7 (a contact uses the smaller of its two materials)"));
+  s.push_back(nonnegative(p[4], D, "0", "-", "rolling stiffness coefficient β_r of Eq. 10; 0 disables rolling resistance"));
+  s.push_back(nonnegative(p[5], D, "0", "-", "rolling friction coefficient η_r of Eq. 9"));
+  s.push_back(positive(p[6], D, "2650", "kg/m³", "density (particles: grain density; walls and interface: unused)"));
+}
+
+std::vector<KeySpec> build_schema() {
+  std::vector<KeySpec> s;
+  // ---- run --------------------------------------------------------------------------------
+  s.push_back(section("run", D, "run-wide settings"));
+  s.push_back(integer("run.threads", D, "0", 0, 4096, "OpenMP threads; 0 = the OpenMP default (--threads overrides)"));
+  s.push_back(nonnegative("run.time_step", D, "0", "s", "fixed DE time step; 0 = automatic from the stability bound"));
+  s.push_back(real("run.time_step_safety", D, "0.3", "-", 0.0, 1.0, true, false, "automatic DE time step / stability bound"));
+  s.push_back(vec3("run.gravity", D, "[0, 0, -9.81]", "m/s²", "gravitational acceleration"));
+  s.push_back(real("run.local_damping", D, "0.2", "-", 0.0, 1.0, false, true, "Cundall local damping λ (Tables 1 and 2: 0.2)"));
+  s.push_back(nonnegative("run.skin", D, "0", "m", "Verlet skin of the neighbour lists; 0 = 0.4 × smallest radius"));
+  s.push_back(real("run.max_memory_fraction", D, "0.8", "-", 0.0, 1.0, true, false,
+                   "refuse a case whose memory estimate exceeds this fraction of the machine's RAM"));
+  // ---- materials ----------------------------------------------------------------------------
+  s.push_back(section("materials", D, "materials of the particles, walls, FE-DE interface and structure"));
+  static const char* const particle[7] = {"materials.particle", "materials.particle.young_modulus",
+                                          "materials.particle.stiffness_ratio", "materials.particle.friction_angle",
+                                          "materials.particle.rolling_stiffness", "materials.particle.rolling_limit",
+                                          "materials.particle.density"};
+  static const char* const wall[7] = {"materials.wall", "materials.wall.young_modulus", "materials.wall.stiffness_ratio",
+                                      "materials.wall.friction_angle", "materials.wall.rolling_stiffness",
+                                      "materials.wall.rolling_limit", "materials.wall.density"};
+  static const char* const iface[7] = {"materials.interface", "materials.interface.young_modulus",
+                                       "materials.interface.stiffness_ratio", "materials.interface.friction_angle",
+                                       "materials.interface.rolling_stiffness", "materials.interface.rolling_limit",
+                                       "materials.interface.density"};
+  add_contact_material(s, particle, "particle material (required with a sample)");
+  add_contact_material(s, wall, "wall material (required with walls; friction_angle 0 = smooth)");
+  add_contact_material(s, iface, "FE-DE interface material (required for coupled cases)");
+  s.push_back(section("materials.structure", O, "linear elastic FE material (required with fe)"));
+  s.push_back(positive("materials.structure.young_modulus", R, "", "Pa", "Young's modulus E"));
+  s.push_back(real("materials.structure.poisson_ratio", D, "0.3", "-", 0.0, 0.5, false, true, "Poisson's ratio ν"));
+  s.push_back(nonnegative("materials.structure.density", D, "0", "kg/m³", "density (physical masses only)"));
+  // ---- sample -------------------------------------------------------------------------------
+  s.push_back(section("sample", O, "the particles; absent = no DE domain"));
+  s.push_back(choice("sample.source", R, "", "generate|text|hdf5",
+                     "generate (sample.generate), a text file of `x y z r` lines, or an HDF5 sample file"));
+  s.push_back(text("sample.file", O, "", "sample file (text or hdf5), relative to the case file"));
+  s.push_back(section("sample.generate", O, "sample generation (source: generate)"));
+  s.push_back(vec3("sample.generate.box_min", R, "", "m", "lower corner of the region filled"));
+  s.push_back(vec3("sample.generate.box_max", R, "", "m", "upper corner of the region filled"));
+  s.push_back(choice("sample.generate.method", D, "lattice", "lattice",
+                     "lattice: one sphere per cell of a cubic lattice with spacing 2 r_max (1 + lattice_gap), "
+                     "placed loose for a settling stage"));
+  s.push_back(choice("sample.generate.distribution", D, "uniform", "uniform|normal", "radius distribution"));
+  s.push_back(positive("sample.generate.mean_radius", R, "", "m", "mean particle radius"));
+  s.push_back(nonnegative("sample.generate.radius_spread", D, "0", "m",
+                          "uniform: half width of the radius range; normal: standard deviation, truncated at 2 σ"));
+  s.push_back(nonnegative("sample.generate.lattice_gap", D, "0.05", "-", "relative gap between lattice neighbours"));
+  s.push_back(integer("sample.generate.seed", D, "1", 0, 9.0e15, "random seed of radii and jitter"));
+  // ---- walls --------------------------------------------------------------------------------
+  s.push_back(section("box", O, "six fixed, inward-facing walls x_min, x_max, y_min, y_max, z_min, z_max "
+                                "(servo area: the face area)"));
+  s.push_back(vec3("box.min", R, "", "m", "lower corner"));
+  s.push_back(vec3("box.max", R, "", "m", "upper corner"));
+  s.push_back(list("walls", O, "rigid plane walls (besides those of box)"));
+  s.push_back(text("walls[].name", R, "", "unique name (stages refer to it)"));
+  s.push_back(vec3("walls[].point", R, "", "m", "a point of the plane"));
+  s.push_back(vec3("walls[].normal", R, "", "-", "unit normal pointing into the sample"));
+  s.push_back(choice("walls[].control", D, "fixed", "fixed|velocity|servo", "initial control"));
+  s.push_back(vec3("walls[].velocity", D, "[0, 0, 0]", "m/s", "velocity (control: velocity)"));
+  s.push_back(nonnegative("walls[].stress", D, "0", "Pa", "target compressive stress (control: servo)"));
+  s.push_back(nonnegative("walls[].area", D, "0", "m²", "area the stress acts on (required > 0 for servo)"));
+  s.push_back(real("walls[].servo_relaxation", D, "0.3", "-", 0.0, 1.0, true, false, "servo gain γ (fedem/de/wall.hpp)"));
+  s.push_back(positive("walls[].max_speed", D, "0.05", "m/s", "servo speed cap"));
+  // ---- fe -----------------------------------------------------------------------------------
+  s.push_back(section("fe", O, "the FE structure; absent = no FE domain"));
+  s.push_back(choice("fe.mesh", R, "", "geogrid|gmsh", "generated geogrid (fe.geogrid) or a Gmsh MSH 4.1 hex8 file"));
+  s.push_back(text("fe.gmsh_file", O, "", "Gmsh file (mesh: gmsh), relative to the case file; physical groups name node sets"));
+  s.push_back(positive("fe.length_scale", D, "1", "-", "Gmsh coordinates × this = metres"));
+  s.push_back(section("fe.geogrid", D, "geogrid generator parameters (mesh: geogrid), fedem/fe/geogrid.hpp"));
+  s.push_back(positive("fe.geogrid.length", D, "0.5", "m", "extent along x"));
+  s.push_back(positive("fe.geogrid.width", D, "0.3", "m", "extent along y"));
+  s.push_back(integer("fe.geogrid.longitudinal_count", D, "8", 1, 1e6, "longitudinal members (along x)"));
+  s.push_back(integer("fe.geogrid.transverse_count", D, "19", 2, 1e6, "transverse members (along y)"));
+  s.push_back(positive("fe.geogrid.longitudinal_width", D, "4.53e-3", "m", "plan width of a longitudinal rib"));
+  s.push_back(positive("fe.geogrid.longitudinal_thickness", D, "0.76e-3", "m", "thickness of a longitudinal rib"));
+  s.push_back(positive("fe.geogrid.transverse_width", D, "4.53e-3", "m", "plan width of a transverse rib"));
+  s.push_back(positive("fe.geogrid.transverse_thickness", D, "0.76e-3", "m", "thickness of a transverse rib"));
+  s.push_back(nonnegative("fe.geogrid.junction_length", D, "0", "m", "junction size along x; 0 = transverse_width"));
+  s.push_back(nonnegative("fe.geogrid.junction_width", D, "0", "m", "junction size along y; 0 = longitudinal_width"));
+  s.push_back(positive("fe.geogrid.junction_thickness", D, "0.76e-3", "m", "junction thickness"));
+  s.push_back(integer("fe.geogrid.elements_across", D, "1", 1, 1000, "elements across a rib width"));
+  s.push_back(integer("fe.geogrid.elements_along", D, "4", 1, 1000, "elements along a rib segment"));
+  s.push_back(integer("fe.geogrid.elements_through_thickness", D, "1", 1, 1000, "elements through a thickness"));
+  s.push_back(vec3("fe.geogrid.origin", D, "[0, 0, 0]", "m", "global position of the grid's local origin"));
+  s.push_back(choice("fe.element", D, "standard", "standard|incompatible", "hex8 formulation (incompatible modes for bending)"));
+  s.push_back(choice("fe.mass", D, "fictitious", "fictitious|physical", "relaxation masses or physical masses"));
+  s.push_back(nonnegative("fe.time_step", D, "0", "s", "FE step; 0 = automatic (see fedem/fe/relaxation_solver.hpp)"));
+  s.push_back(choice("fe.damping", D, "adaptive", "adaptive|fixed", "dynamic-relaxation damping c"));
+  s.push_back(nonnegative("fe.damping_coefficient", D, "0", "1/s", "c when damping is fixed"));
+  s.push_back(real("fe.mass_scale", D, "1.1", "-", 1.0, kInf, false, false, "fictitious mass scale s ≥ 1"));
+  s.push_back(text("fe.clamp_set", D, "clamp", "node set a stage's clamp action moves"));
+  s.push_back(list("fe.fixed", O, "node sets held fixed"));
+  s.push_back(text("fe.fixed[].set", R, "", "node set name (geogrid: clamp, far_end, longitudinal_<j>; Gmsh: physical group)"));
+  s.push_back(choice("fe.fixed[].dofs", D, "xyz", "xyz|x|y|z|xy|xz|yz", "components held"));
+  s.push_back(list("fe.loads", O, "constant loads on node sets"));
+  s.push_back(text("fe.loads[].set", R, "", "node set name"));
+  s.push_back(vec3("fe.loads[].force", R, "", "N", "total force, split equally over the set's nodes"));
+  // ---- coupling -----------------------------------------------------------------------------
+  s.push_back(section("coupling", O, "FE-DE coupling; needs sample and fe"));
+  s.push_back(integer("coupling.n_substeps", D, "0", 0, 1e6, "DE steps per FE step; 0 = the largest stable"));
+  // ---- stages -------------------------------------------------------------------------------
+  s.push_back(list("stages", R, "the loading stages, run in order"));
+  s.push_back(text("stages[].name", R, "", "stage name (output and log)"));
+  s.push_back(list("stages[].walls", O, "wall controls set at the stage start"));
+  s.push_back(text("stages[].walls[].wall", R, "", "wall name"));
+  s.push_back(choice("stages[].walls[].control", R, "", "fixed|velocity|servo", "control for this stage"));
+  s.push_back(vec3("stages[].walls[].velocity", D, "[0, 0, 0]", "m/s", "velocity (control: velocity)"));
+  s.push_back(nonnegative("stages[].walls[].stress", D, "0", "Pa", "target compressive stress (control: servo)"));
+  s.push_back(section("stages[].clamp", O, "pull the fe.clamp_set node set by an increment, then hold"));
+  s.push_back(positive("stages[].clamp.velocity", R, "", "m/s", "clamp speed"));
+  s.push_back(positive("stages[].clamp.displacement", R, "", "m", "increment of this stage"));
+  s.push_back(vec3("stages[].clamp.direction", D, "[1, 0, 0]", "-", "unit pull direction"));
+  s.push_back(list("stages[].prescribe", O, "FE node sets moved rigidly by an increment, then held"));
+  s.push_back(text("stages[].prescribe[].set", R, "", "node set (constrained in all components)"));
+  s.push_back(vec3("stages[].prescribe[].displacement", R, "", "m", "increment of this stage"));
+  s.push_back(positive("stages[].prescribe[].speed", D, ".inf", "m/s", "speed; .inf = in one step"));
+  s.push_back(section("stages[].footing", O, "rigid footing actions (reserved for the footing protocol)"));
+  s.push_back(nonnegative("stages[].footing.pressure", O, "", "Pa", "footing pressure"));
+  s.push_back(real("stages[].footing.velocity", O, "", "m/s", -kInf, kInf, false, false, "footing velocity (downward > 0)"));
+  s.push_back(section("stages[].tolerances", D, "the stage is converged when every measure applicable is below its tolerance"));
+  s.push_back(positive("stages[].tolerances.unbalanced_force", D, "0.01", "-", "DE unbalanced-force ratio"));
+  s.push_back(positive("stages[].tolerances.fe_residual", D, "1e-4", "-", "FE residual ratio"));
+  s.push_back(positive("stages[].tolerances.servo_stress", D, "0.02", "-", "relative stress error of every servo wall"));
+  s.push_back(section("stages[].limits", D, "a stage reaching a limit ends not converged"));
+  s.push_back(integer("stages[].limits.max_steps", D, "100000", 1, 1e15, "steps (DE steps; FE steps in an FE-only case)"));
+  s.push_back(nonnegative("stages[].limits.max_time", D, "0", "s", "simulated time of the stage; 0 = no limit"));
+  s.push_back(integer("stages[].check_every", D, "100", 1, 1e12, "steps between convergence checks"));
+  s.push_back(flag("stages[].fatal", D, "false", "not converging fails the run (exit status 1)"));
+  s.push_back(flag("stages[].snapshot", D, "true", "write particles and mesh at the stage end"));
+  // ---- outputs ------------------------------------------------------------------------------
+  s.push_back(section("outputs", D, "what is recorded"));
+  s.push_back({"outputs.series", KeyType::kStringList, D, "[]", "", -kInf, kInf, false, false, "",
+               "time series to record (docs: Time series); [] = every series the scene provides"});
+  s.push_back(integer("outputs.every_steps", D, "1000", 1, 1e15, "record interval in steps (and at every stage end)"));
+  s.push_back(flag("outputs.snapshots", D, "true", "stage-end snapshots (with stages[].snapshot)"));
+  s.push_back(list("outputs.profiles", O, "FE displacement profiles along a line, at every stage end"));
+  s.push_back(text("outputs.profiles[].name", R, "", "profile name"));
+  s.push_back(vec3("outputs.profiles[].point", R, "", "m", "a point of the line (reference coordinates)"));
+  s.push_back(vec3("outputs.profiles[].direction", R, "", "-", "line direction"));
+  s.push_back(positive("outputs.profiles[].tolerance", D, "1e-3", "m", "nodes within this distance of the line"));
+  // ---- references ---------------------------------------------------------------------------
+  s.push_back(list("references", O, "reference curves the summary reports the error against"));
+  s.push_back(text("references[].name", R, "", "curve name"));
+  s.push_back(text("references[].file", R, "", "CSV file (x,y per line; '#' comment lines say where the points came from)"));
+  s.push_back(text("references[].x", R, "", "recorded series the reference x is compared on"));
+  s.push_back(text("references[].y", R, "", "recorded series compared with the reference y"));
+  return s;
+}
+
+std::string_view type_name(KeyType t) {
+  switch (t) {
+    case KeyType::kSection: return "section";
+    case KeyType::kList: return "list";
+    case KeyType::kBool: return "bool";
+    case KeyType::kInt: return "int";
+    case KeyType::kReal: return "real";
+    case KeyType::kString: return "string";
+    case KeyType::kChoice: return "choice";
+    case KeyType::kVec3: return "[x, y, z]";
+    case KeyType::kStringList: return "[strings]";
+  }
+  return "?";
+}
+
+std::string number(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& case_schema() {
+  static const std::vector<KeySpec> schema = build_schema();
+  return schema;
+}
+
+const KeySpec* find_key(std::string_view path) {
+  for (const KeySpec& k : case_schema())
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+std::string range_text(const KeySpec& k) {
+  if (k.type != KeyType::kReal && k.type != KeyType::kInt) return "";
+  const bool lo = std::isfinite(k.min), hi = std::isfinite(k.max);
+  if (lo && hi) return (k.min_open ? "(" : "[") + number(k.min) + ", " + number(k.max) + (k.max_open ? ")" : "]");
+  if (lo) return (k.min_open ? "> " : ">= ") + number(k.min);
+  if (hi) return (k.max_open ? "< " : "<= ") + number(k.max);
+  return "";
+}
+
+std::string schema_markdown() {
+  std::ostringstream o;
+  o << "# Case file reference\n\n"
+       "Generated from the schema in `src/io/case_schema.cpp` by `fedem-run --schema-markdown`;\n"
+       "a test checks that this file matches it. Units are SI. Key paths use `.` between map keys\n"
+       "and `[]` for the items of a list. *required* keys must be given when their parent is;\n"
+       "*optional* keys and sections may be left out (a section left out is not built); other\n"
+       "keys take the default shown. Unknown keys are errors.\n\n"
+       "| key | type | default | unit | range | meaning |\n"
+       "|---|---|---|---|---|---|\n";
+  for (const KeySpec& k : case_schema()) {
+    std::string def;
+    if (k.presence == Presence::kRequired) def = "*required*";
+    else if (k.presence == Presence::kOptional) def = "*optional*";
+    else def = k.default_value.empty() ? "" : "`" + std::string(k.default_value) + "`";
+    std::string type(type_name(k.type));
+    if (k.type == KeyType::kChoice) type = "`" + std::string(k.choices) + "`";
+    std::string meaning(k.meaning);
+    for (std::size_t p = meaning.find('|'); p != std::string::npos; p = meaning.find('|', p + 2)) meaning.replace(p, 1, "\\|");
+    std::string choices_md = type;
+    for (std::size_t p = choices_md.find('|'); p != std::string::npos; p = choices_md.find('|', p + 2))
+      choices_md.replace(p, 1, "\\|");
+    o << "| `" << k.path << "` | " << choices_md << " | " << def << " | " << k.unit << " | " << range_text(k) << " | "
+      << meaning << " |\n";
+  }
+  o << "\n## Time series\n\n"
+       "Recorded every `outputs.every_steps` steps and at every stage end (names for `outputs.series`\n"
+       "and `references[].x`/`.y`); which exist depends on the scene:\n\n"
+       "| series | unit | present when |\n|---|---|---|\n"
+       "| `time` | s | always (DE time; FE time in an FE-only case) |\n"
+       "| `stage` | - | always (stage index from 0) |\n"
+       "| `steps` | - | always (DE steps; FE steps in an FE-only case) |\n"
+       "| `unbalanced_force` | - | sample |\n"
+       "| `kinetic_energy` | J | sample |\n"
+       "| `wall_<name>_stress` | Pa | walls (compressive normal stress over the wall's area) |\n"
+       "| `wall_<name>_position` | m | walls (displacement along the wall's normal) |\n"
+       "| `fe_residual` | - | fe |\n"
+       "| `clamp_displacement` | m | fe with the clamp node set (along the clamp direction) |\n"
+       "| `clamp_force` | N | fe with the clamp node set (reaction along the clamp direction) |\n"
+       "| `set_<name>_force_x`, `_y`, `_z` | N | fe, for every fixed and prescribed set (reaction) |\n";
+  return o.str();
+}
+
+}  // namespace fedem::io

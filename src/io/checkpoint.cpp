@@ -1,0 +1,382 @@
+#include "fedem/io/checkpoint.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "detail/hdf5_util.hpp"
+#include "fedem/core/error.hpp"
+
+namespace fedem::io {
+
+using detail::H5Handle;
+
+namespace {
+
+// ---- Flattening helpers: every double is stored as a float64 (bit exact) -------------------
+
+void put_vec3s(hid_t g, const std::string& name, const std::vector<Vec3>& v) {
+  std::vector<double> flat(3 * v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int a = 0; a < 3; ++a) flat[3 * i + static_cast<std::size_t>(a)] = v[i][a];
+  detail::write_doubles(g, name, flat.data(), v.size(), 3);
+}
+std::vector<Vec3> get_vec3s(hid_t g, const std::string& name) {
+  const std::vector<double> flat = detail::read_doubles(g, name);
+  std::vector<Vec3> v(flat.size() / 3);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+  return v;
+}
+template <class T>
+void put_ints(hid_t g, const std::string& name, const std::vector<T>& v) {
+  std::vector<std::int64_t> w(v.begin(), v.end());
+  detail::write_ints(g, name, w.data(), w.size());
+}
+template <class T>
+std::vector<T> get_ints(hid_t g, const std::string& name) {
+  const std::vector<std::int64_t> w = detail::read_ints(g, name);
+  std::vector<T> v(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) v[i] = static_cast<T>(w[i]);
+  return v;
+}
+void put_doubles(hid_t g, const std::string& name, const std::vector<double>& v) {
+  detail::write_doubles(g, name, v.data(), v.size());
+}
+void put_vector(hid_t g, const std::string& name, const Eigen::VectorXd& v) {
+  detail::write_doubles(g, name, v.data(), static_cast<std::size_t>(v.size()));
+}
+Eigen::VectorXd get_vector(hid_t g, const std::string& name) {
+  const std::vector<double> w = detail::read_doubles(g, name);
+  return Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+}
+
+void put_contacts(hid_t parent, const std::string& name, const de::ContactList& c) {
+  H5Handle g = detail::create_group(parent, name);
+  put_ints(g.get(), "a", c.a);
+  put_ints(g.get(), "b", c.b);
+  std::vector<Vec3> shear, rolling, normal;
+  for (const de::ContactHistory& h : c.history) {
+    shear.push_back(h.shear_force);
+    rolling.push_back(h.rolling_angle);
+    normal.push_back(h.normal);
+  }
+  put_vec3s(g.get(), "shear_force", shear);
+  put_vec3s(g.get(), "rolling_angle", rolling);
+  put_vec3s(g.get(), "normal", normal);
+  put_vec3s(g.get(), "force", c.force);
+  put_vec3s(g.get(), "torque_a", c.torque_a);
+  put_vec3s(g.get(), "torque_b", c.torque_b);
+  put_doubles(g.get(), "normal_stiffness", c.normal_stiffness);
+}
+de::ContactList get_contacts(hid_t parent, const std::string& name) {
+  H5Handle g = detail::open_group(parent, name);
+  de::ContactList c;
+  c.a = get_ints<Index>(g.get(), "a");
+  c.b = get_ints<Index>(g.get(), "b");
+  const auto shear = get_vec3s(g.get(), "shear_force"), rolling = get_vec3s(g.get(), "rolling_angle"),
+             normal = get_vec3s(g.get(), "normal");
+  c.history.resize(shear.size());
+  for (std::size_t i = 0; i < shear.size(); ++i) c.history[i] = {shear[i], rolling[i], normal[i]};
+  c.force = get_vec3s(g.get(), "force");
+  c.torque_a = get_vec3s(g.get(), "torque_a");
+  c.torque_b = get_vec3s(g.get(), "torque_b");
+  c.normal_stiffness = detail::read_doubles(g.get(), "normal_stiffness");
+  return c;
+}
+
+void put_de(hid_t f, const de::SolverState& s) {
+  H5Handle g = detail::create_group(f, "de");
+  {
+    H5Handle p = detail::create_group(g.get(), "particles");
+    const de::ParticleSet& ps = s.particles;
+    put_vec3s(p.get(), "position", ps.position);
+    put_vec3s(p.get(), "velocity", ps.velocity);
+    put_vec3s(p.get(), "angular_velocity", ps.angular_velocity);
+    put_vec3s(p.get(), "force", ps.force);
+    put_vec3s(p.get(), "torque", ps.torque);
+    put_doubles(p.get(), "radius", ps.radius);
+    put_doubles(p.get(), "mass", ps.mass);
+    put_doubles(p.get(), "inertia", ps.inertia);
+    put_ints(p.get(), "material", ps.material);
+    detail::write_uint8(p.get(), "flags", ps.flags.data(), ps.flags.size());
+    put_ints(p.get(), "id", ps.id);
+  }
+  {
+    H5Handle w = detail::create_group(g.get(), "walls");
+    std::vector<Vec3> point, normal, velocity, force, displacement;
+    std::vector<double> target, area, relaxation, speed, stiffness;
+    std::vector<int> material, control, count;
+    for (const de::Wall& x : s.walls) {
+      point.push_back(x.point);
+      normal.push_back(x.normal);
+      velocity.push_back(x.velocity);
+      force.push_back(x.force);
+      displacement.push_back(x.displacement);
+      target.push_back(x.target_stress);
+      area.push_back(x.area);
+      relaxation.push_back(x.servo_relaxation);
+      speed.push_back(x.max_speed);
+      stiffness.push_back(x.contact_stiffness);
+      material.push_back(x.material);
+      control.push_back(static_cast<int>(x.control));
+      count.push_back(x.contact_count);
+    }
+    put_vec3s(w.get(), "point", point);
+    put_vec3s(w.get(), "normal", normal);
+    put_vec3s(w.get(), "velocity", velocity);
+    put_vec3s(w.get(), "force", force);
+    put_vec3s(w.get(), "displacement", displacement);
+    put_doubles(w.get(), "target_stress", target);
+    put_doubles(w.get(), "area", area);
+    put_doubles(w.get(), "servo_relaxation", relaxation);
+    put_doubles(w.get(), "max_speed", speed);
+    put_doubles(w.get(), "contact_stiffness", stiffness);
+    put_ints(w.get(), "material", material);
+    put_ints(w.get(), "control", control);
+    put_ints(w.get(), "contact_count", count);
+  }
+  put_contacts(g.get(), "pairs", s.pairs);
+  put_contacts(g.get(), "wall_pairs", s.wall_pairs);
+  put_vec3s(g.get(), "position_at_build", s.position_at_build);
+  put_vec3s(g.get(), "wall_point_at_build", s.wall_point_at_build);
+  const hid_t h = g.get();
+  detail::write_attribute(h, "rolling", static_cast<long>(s.rolling));
+  detail::write_attribute(h, "needs_rebuild", static_cast<long>(s.needs_rebuild));
+  detail::write_attribute(h, "skin", s.skin);
+  detail::write_attribute(h, "time_step", s.time_step);
+  detail::write_attribute(h, "report_step", s.time_step_report.step);
+  detail::write_attribute(h, "report_bound", s.time_step_report.bound);
+  detail::write_attribute(h, "report_safety", s.time_step_report.safety);
+  detail::write_attribute(h, "report_automatic", static_cast<long>(s.time_step_report.automatic));
+  detail::write_attribute(h, "time", s.time);
+  detail::write_attribute(h, "steps", s.steps);
+  detail::write_attribute(h, "rebuilds", s.rebuilds);
+  detail::write_attribute(h, "max_travel2", s.max_travel2);
+  detail::write_attribute(h, "pair_contacts", static_cast<long>(s.statistics.pair_contacts));
+  detail::write_attribute(h, "wall_contacts", static_cast<long>(s.statistics.wall_contacts));
+  detail::write_attribute(h, "max_overlap_ratio", s.statistics.max_overlap_ratio);
+}
+
+de::SolverState get_de(hid_t f, const std::vector<std::string>& wall_names) {
+  H5Handle g = detail::open_group(f, "de");
+  de::SolverState s;
+  {
+    H5Handle p = detail::open_group(g.get(), "particles");
+    de::ParticleSet& ps = s.particles;
+    ps.position = get_vec3s(p.get(), "position");
+    ps.velocity = get_vec3s(p.get(), "velocity");
+    ps.angular_velocity = get_vec3s(p.get(), "angular_velocity");
+    ps.force = get_vec3s(p.get(), "force");
+    ps.torque = get_vec3s(p.get(), "torque");
+    ps.radius = detail::read_doubles(p.get(), "radius");
+    ps.mass = detail::read_doubles(p.get(), "mass");
+    ps.inertia = detail::read_doubles(p.get(), "inertia");
+    ps.material = get_ints<int>(p.get(), "material");
+    ps.flags = detail::read_uint8(p.get(), "flags");
+    ps.id = get_ints<GlobalId>(p.get(), "id");
+  }
+  {
+    H5Handle w = detail::open_group(g.get(), "walls");
+    const auto point = get_vec3s(w.get(), "point"), normal = get_vec3s(w.get(), "normal"),
+               velocity = get_vec3s(w.get(), "velocity"), force = get_vec3s(w.get(), "force"),
+               displacement = get_vec3s(w.get(), "displacement");
+    const auto target = detail::read_doubles(w.get(), "target_stress"), area = detail::read_doubles(w.get(), "area"),
+               relaxation = detail::read_doubles(w.get(), "servo_relaxation"),
+               speed = detail::read_doubles(w.get(), "max_speed"),
+               stiffness = detail::read_doubles(w.get(), "contact_stiffness");
+    const auto material = get_ints<int>(w.get(), "material"), control = get_ints<int>(w.get(), "control"),
+               count = get_ints<int>(w.get(), "contact_count");
+    if (point.size() != wall_names.size()) throw InputError("checkpoint: its walls do not match the case");
+    for (std::size_t i = 0; i < point.size(); ++i) {
+      de::Wall x;
+      x.name = wall_names[i];
+      x.point = point[i];
+      x.normal = normal[i];
+      x.velocity = velocity[i];
+      x.force = force[i];
+      x.displacement = displacement[i];
+      x.target_stress = target[i];
+      x.area = area[i];
+      x.servo_relaxation = relaxation[i];
+      x.max_speed = speed[i];
+      x.contact_stiffness = stiffness[i];
+      x.material = material[i];
+      x.control = static_cast<de::WallControl>(control[i]);
+      x.contact_count = count[i];
+      s.walls.push_back(x);
+    }
+  }
+  s.pairs = get_contacts(g.get(), "pairs");
+  s.wall_pairs = get_contacts(g.get(), "wall_pairs");
+  s.position_at_build = get_vec3s(g.get(), "position_at_build");
+  s.wall_point_at_build = get_vec3s(g.get(), "wall_point_at_build");
+  const hid_t h = g.get();
+  s.rolling = detail::read_long_attribute(h, "rolling") != 0;
+  s.needs_rebuild = detail::read_long_attribute(h, "needs_rebuild") != 0;
+  s.skin = detail::read_double_attribute(h, "skin");
+  s.time_step = detail::read_double_attribute(h, "time_step");
+  s.time_step_report.step = detail::read_double_attribute(h, "report_step");
+  s.time_step_report.bound = detail::read_double_attribute(h, "report_bound");
+  s.time_step_report.safety = detail::read_double_attribute(h, "report_safety");
+  s.time_step_report.automatic = detail::read_long_attribute(h, "report_automatic") != 0;
+  s.time = detail::read_double_attribute(h, "time");
+  s.steps = detail::read_long_attribute(h, "steps");
+  s.rebuilds = detail::read_long_attribute(h, "rebuilds");
+  s.max_travel2 = detail::read_double_attribute(h, "max_travel2");
+  s.statistics.pair_contacts = static_cast<Index>(detail::read_long_attribute(h, "pair_contacts"));
+  s.statistics.wall_contacts = static_cast<Index>(detail::read_long_attribute(h, "wall_contacts"));
+  s.statistics.max_overlap_ratio = detail::read_double_attribute(h, "max_overlap_ratio");
+  return s;
+}
+
+void put_fe(hid_t f, const fe::RelaxationState& s) {
+  H5Handle g = detail::create_group(f, "fe");
+  put_vector(g.get(), "displacement", s.displacement);
+  put_vector(g.get(), "velocity", s.velocity);
+  put_vector(g.get(), "internal", s.internal);
+  put_vector(g.get(), "previous_internal", s.previous_internal);
+  put_vector(g.get(), "reactions", s.reactions);
+  put_vector(g.get(), "loads", s.loads);
+  put_vector(g.get(), "external", s.external);
+  put_vector(g.get(), "node_stiffness", s.node_stiffness);
+  put_vector(g.get(), "base", s.base);
+  put_doubles(g.get(), "group_motion", s.group_motion);
+  detail::write_attribute(g.get(), "settled", static_cast<long>(s.settled));
+  detail::write_attribute(g.get(), "damping", s.damping);
+  detail::write_attribute(g.get(), "residual_ratio", s.residual_ratio);
+  detail::write_attribute(g.get(), "time", s.time);
+  detail::write_attribute(g.get(), "steps", s.steps);
+}
+
+fe::RelaxationState get_fe(hid_t f) {
+  H5Handle g = detail::open_group(f, "fe");
+  fe::RelaxationState s;
+  s.displacement = get_vector(g.get(), "displacement");
+  s.velocity = get_vector(g.get(), "velocity");
+  s.internal = get_vector(g.get(), "internal");
+  s.previous_internal = get_vector(g.get(), "previous_internal");
+  s.reactions = get_vector(g.get(), "reactions");
+  s.loads = get_vector(g.get(), "loads");
+  s.external = get_vector(g.get(), "external");
+  s.node_stiffness = get_vector(g.get(), "node_stiffness");
+  s.base = get_vector(g.get(), "base");
+  s.group_motion = detail::read_doubles(g.get(), "group_motion");
+  s.settled = detail::read_long_attribute(g.get(), "settled") != 0;
+  s.damping = detail::read_double_attribute(g.get(), "damping");
+  s.residual_ratio = detail::read_double_attribute(g.get(), "residual_ratio");
+  s.time = detail::read_double_attribute(g.get(), "time");
+  s.steps = detail::read_long_attribute(g.get(), "steps");
+  return s;
+}
+
+void put_runner(hid_t f, const scene::RunnerState& r) {
+  H5Handle g = detail::create_group(f, "runner");
+  const hid_t h = g.get();
+  detail::write_attribute(h, "stage", static_cast<long>(r.stage));
+  detail::write_attribute(h, "stage_started", static_cast<long>(r.stage_started));
+  detail::write_attribute(h, "stage_steps", r.stage_steps);
+  detail::write_attribute(h, "stage_start_time", r.stage_start_time);
+  detail::write_attribute(h, "steps_since_record", r.steps_since_record);
+  detail::write_attribute(h, "records", r.records);
+  detail::write_attribute(h, "results", static_cast<long>(r.results.size()));
+  for (std::size_t k = 0; k < r.results.size(); ++k) {
+    const scene::StageResult& s = r.results[k];
+    H5Handle q = detail::create_group(h, "result_" + std::to_string(k));
+    detail::write_attribute(q.get(), "name", s.name);
+    detail::write_attribute(q.get(), "converged", static_cast<long>(s.converged));
+    detail::write_attribute(q.get(), "steps", s.steps);
+    detail::write_attribute(q.get(), "end_time", s.end_time);
+    detail::write_attribute(q.get(), "unbalanced_force", s.unbalanced_force);
+    detail::write_attribute(q.get(), "fe_residual", s.fe_residual);
+    detail::write_attribute(q.get(), "servo_error", s.servo_error);
+    detail::write_attribute(q.get(), "reason", s.reason);
+  }
+}
+
+scene::RunnerState get_runner(hid_t f) {
+  H5Handle g = detail::open_group(f, "runner");
+  const hid_t h = g.get();
+  scene::RunnerState r;
+  r.stage = static_cast<int>(detail::read_long_attribute(h, "stage"));
+  r.stage_started = detail::read_long_attribute(h, "stage_started") != 0;
+  r.stage_steps = detail::read_long_attribute(h, "stage_steps");
+  r.stage_start_time = detail::read_double_attribute(h, "stage_start_time");
+  r.steps_since_record = detail::read_long_attribute(h, "steps_since_record");
+  r.records = detail::read_long_attribute(h, "records");
+  const long n = detail::read_long_attribute(h, "results");
+  for (long k = 0; k < n; ++k) {
+    H5Handle q = detail::open_group(h, "result_" + std::to_string(k));
+    scene::StageResult s;
+    s.name = detail::read_string_attribute(q.get(), "name");
+    s.converged = detail::read_long_attribute(q.get(), "converged") != 0;
+    s.steps = detail::read_long_attribute(q.get(), "steps");
+    s.end_time = detail::read_double_attribute(q.get(), "end_time");
+    s.unbalanced_force = detail::read_double_attribute(q.get(), "unbalanced_force");
+    s.fe_residual = detail::read_double_attribute(q.get(), "fe_residual");
+    s.servo_error = detail::read_double_attribute(q.get(), "servo_error");
+    s.reason = detail::read_string_attribute(q.get(), "reason");
+    r.results.push_back(s);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string checkpoint_path(const std::string& output_path) { return output_path + ".checkpoint"; }
+
+Checkpoint make_checkpoint(const scene::Scene& scene, const scene::RunnerState& runner) {
+  Checkpoint c;
+  c.case_effective = scene.description().effective;
+  c.runner = runner;
+  if (scene.has_de()) c.de = scene.de().save_state();
+  if (scene.has_fe()) c.fe = scene.fe().save_state();
+  return c;
+}
+
+void restore_checkpoint(scene::Scene& scene, const Checkpoint& c) {
+  if (c.case_effective != scene.description().effective)
+    throw InputError(scene.description().source + ": the case differs from the one the checkpoint was written for");
+  if (scene.has_de() != c.de.has_value() || scene.has_fe() != c.fe.has_value())
+    throw InputError("checkpoint: its solvers do not match the case");
+  if (c.de) scene.de().restore_state(*c.de);
+  if (c.fe) scene.fe().restore_state(*c.fe);
+}
+
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  const std::string tmp = path + ".partial";
+  {
+    H5Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    if (!f.valid()) throw Error("cannot create checkpoint " + tmp);
+    detail::write_attribute(f.get(), "format", std::string("fedem-checkpoint"));
+    detail::write_attribute(f.get(), "case_effective", c.case_effective);
+    put_runner(f.get(), c.runner);
+    if (c.de) put_de(f.get(), *c.de);
+    if (c.fe) put_fe(f.get(), *c.fe);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription& description) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no checkpoint to resume from");
+  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) throw InputError(path + ": cannot open the checkpoint");
+  Checkpoint c;
+  try {
+    if (detail::read_string_attribute(f.get(), "format") != "fedem-checkpoint")
+      throw InputError(path + ": not a fedem checkpoint");
+    c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
+    c.runner = get_runner(f.get());
+    if (H5Lexists(f.get(), "fe", H5P_DEFAULT) > 0) c.fe = get_fe(f.get());
+    if (H5Lexists(f.get(), "de", H5P_DEFAULT) > 0) {
+      std::vector<std::string> names;
+      for (const scene::WallSpec& w : description.walls) names.push_back(w.wall.name);
+      c.de = get_de(f.get(), names);
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(path + ": malformed checkpoint (" + e.what() + ")");
+  }
+  return c;
+}
+
+}  // namespace fedem::io

@@ -1,0 +1,56 @@
+#include "fedem/scene/case_description.hpp"
+
+#include <set>
+
+namespace fedem::scene {
+
+std::vector<SeriesInfo> available_series(const CaseDescription& c) {
+  std::vector<SeriesInfo> s;
+  const bool fe_only = !c.sample && c.mesh;
+  s.push_back({"time", "s", fe_only ? "FE (pseudo-)time" : "DE time"});
+  s.push_back({"stage", "-", "stage index from 0"});
+  s.push_back({"steps", "-", fe_only ? "FE steps" : "DE steps"});
+  if (c.sample) {
+    s.push_back({"unbalanced_force", "-", "unbalanced-force ratio"});
+    s.push_back({"kinetic_energy", "J", "kinetic energy of the particles"});
+    for (const WallSpec& w : c.walls) {
+      s.push_back({"wall_" + w.wall.name + "_stress", "Pa", "compressive normal stress on wall " + w.wall.name});
+      s.push_back({"wall_" + w.wall.name + "_position", "m", "displacement of wall " + w.wall.name + " along its normal"});
+    }
+  }
+  if (c.mesh) {
+    s.push_back({"fe_residual", "-", "FE residual ratio"});
+    bool clamp = false;
+    for (const StageSpec& st : c.stages) clamp = clamp || st.clamp.has_value();
+    if (clamp) {
+      s.push_back({"clamp_displacement", "m", "clamp displacement along the pull direction"});
+      s.push_back({"clamp_force", "N", "clamp reaction along the pull direction"});
+    }
+    std::set<std::string> sets;
+    std::vector<std::string> ordered;
+    for (const FixedSet& f : c.mesh->fixed)
+      if (sets.insert(f.set).second) ordered.push_back(f.set);
+    for (const StageSpec& st : c.stages)
+      for (const PrescribeAction& p : st.prescribe)
+        if (sets.insert(p.set).second) ordered.push_back(p.set);
+    for (const std::string& n : ordered)
+      for (const char* axis : {"x", "y", "z"})
+        s.push_back({"set_" + n + "_force_" + axis, "N", std::string("reaction of node set ") + n + " along " + axis});
+  }
+  return s;
+}
+
+double estimate_memory_bytes(const CaseDescription& c) {
+  // Per particle: the ParticleSet arrays (~190 B), positions at the last build (24 B) and about
+  // six contact-list entries within the skin of ~160 B each (pair, history, outputs).
+  constexpr double kPerParticle = 190.0 + 24.0 + 6.0 * 160.0;
+  // Per element: the 24×24 stiffness (4.6 kB) plus connectivity and stresses; per node: state.
+  constexpr double kPerElement = 24.0 * 24.0 * 8.0 + 600.0;
+  constexpr double kPerNode = 20.0 * 3.0 * 8.0;
+  double bytes = 64e6;  // program, libraries and buffers
+  if (c.sample) bytes += kPerParticle * static_cast<double>(c.sample->particle_count_hint);
+  if (c.mesh) bytes += kPerElement * c.mesh->mesh.element_count() + kPerNode * c.mesh->mesh.node_count();
+  return bytes;
+}
+
+}  // namespace fedem::scene

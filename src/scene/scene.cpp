@@ -1,0 +1,173 @@
+#include "fedem/scene/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fedem/core/error.hpp"
+#include "fedem/scene/sample_generator.hpp"
+
+namespace fedem::scene {
+
+Scene::Scene(const CaseDescription& c) : c_(&c) {
+  if (c.sample) {
+    de::SolverSettings s;
+    s.gravity = c.run.gravity;
+    s.local_damping = c.run.local_damping;
+    s.time_step = c.run.time_step;
+    s.time_step_safety = c.run.time_step_safety;
+    s.skin = c.run.skin;
+    de_ = std::make_unique<de::Solver>(s);
+    const int particle = de_->materials().add(*c.materials.particle);
+    const int wall = c.materials.wall ? de_->materials().add(*c.materials.wall) : -1;
+    for (const WallSpec& w : c.walls) {
+      de::Wall copy = w.wall;
+      copy.material = wall;
+      de_->add_wall(copy);
+    }
+    const SampleSpec& sample = *c.sample;
+    if (sample.source == SampleSource::kGenerate) {
+      generate_lattice_sample(*sample.generate, particle, de_->materials(), de_->particles());
+    } else {
+      if (sample.positions.empty() || sample.positions.size() != sample.radii.size())
+        throw InputError(c.source + ": sample.file: the sample's spheres were not read (io::read_sample_data)");
+      de_->particles().reserve(static_cast<Index>(sample.radii.size()));
+      for (std::size_t i = 0; i < sample.radii.size(); ++i)
+        de_->particles().add(sample.positions[i], sample.radii[i], particle, de_->materials());
+    }
+    for (Index i = 0; i < de_->particles().size(); ++i) de_->particles().id[static_cast<std::size_t>(i)] = i;
+    de_->initialize();
+    initial_positions_ = de_->particles().position;
+  }
+  if (c.mesh && !c.sample) {
+    const StructureMaterial& m = *c.materials.structure;
+    fe_ = std::make_unique<fe::RelaxationSolver>(c.mesh->mesh, fe::ElasticMaterial(m.young_modulus, m.poisson_ratio, m.density),
+                                                 c.mesh->relaxation);
+    for (const FixedSet& f : c.mesh->fixed) {
+      fe_->constrain(f.set, f.dofs);
+      constrained_sets_.push_back(f.set);
+    }
+    auto ensure = [&](const std::string& set) {
+      if (std::find(constrained_sets_.begin(), constrained_sets_.end(), set) != constrained_sets_.end()) return;
+      fe_->constrain(set, fe::kAllDofs);
+      constrained_sets_.push_back(set);
+    };
+    bool clamp = false;
+    for (const StageSpec& st : c.stages) {
+      for (const PrescribeAction& p : st.prescribe) ensure(p.set);
+      clamp = clamp || st.clamp.has_value();
+    }
+    if (clamp) {
+      ensure(c.mesh->clamp_set);
+      clamp_group_ = group_of(c.mesh->clamp_set);
+      for (const StageSpec& st : c.stages)
+        if (st.clamp) {
+          clamp_direction_ = st.clamp->direction;
+          break;
+        }
+    }
+    for (const LoadedSet& l : c.mesh->loads) {
+      const auto& nodes = c.mesh->mesh.node_sets.at(l.set);
+      const Vec3 share = l.force / static_cast<double>(nodes.size());
+      for (Index n : nodes) fe_->set_nodal_load(n, share);
+    }
+  }
+  // Columns of the requested series.
+  const std::vector<SeriesInfo> all = available_series(c);
+  for (const SeriesInfo& s : all) {
+    if (!c.outputs.series.empty() && std::find(c.outputs.series.begin(), c.outputs.series.end(), s.name) == c.outputs.series.end())
+      continue;
+    Column col{Quantity::kTime};
+    const std::string& n = s.name;
+    if (n == "time") col.quantity = Quantity::kTime;
+    else if (n == "stage") col.quantity = Quantity::kStage;
+    else if (n == "steps") col.quantity = Quantity::kSteps;
+    else if (n == "unbalanced_force") col.quantity = Quantity::kUnbalanced;
+    else if (n == "kinetic_energy") col.quantity = Quantity::kKinetic;
+    else if (n == "fe_residual") col.quantity = Quantity::kFeResidual;
+    else if (n == "clamp_displacement") col.quantity = Quantity::kClampDisplacement;
+    else if (n == "clamp_force") col.quantity = Quantity::kClampForce;
+    else if (n.starts_with("wall_")) {
+      for (std::size_t w = 0; w < c.walls.size(); ++w) {
+        if (n == "wall_" + c.walls[w].wall.name + "_stress") col = {Quantity::kWallStress, static_cast<int>(w)};
+        if (n == "wall_" + c.walls[w].wall.name + "_position") col = {Quantity::kWallPosition, static_cast<int>(w)};
+      }
+    } else if (n.starts_with("set_")) {
+      for (std::size_t g = 0; g < constrained_sets_.size(); ++g)
+        for (int a = 0; a < 3; ++a)
+          if (n == "set_" + constrained_sets_[g] + "_force_" + std::string(1, "xyz"[a]))
+            col = {Quantity::kSetForce, static_cast<int>(g), a};
+    }
+    columns_.push_back(col);
+    series_.push_back(s);
+  }
+}
+
+Index Scene::group_of(const std::string& set) const {
+  const auto it = std::find(constrained_sets_.begin(), constrained_sets_.end(), set);
+  return it == constrained_sets_.end() ? -1 : static_cast<Index>(it - constrained_sets_.begin());
+}
+
+void Scene::start_stage(const StageSpec& stage) {
+  if (de_) {
+    for (const WallAction& a : stage.walls) {
+      de::Wall& w = de_->walls()[static_cast<std::size_t>(a.wall_index)];
+      w.control = a.control;
+      w.velocity = a.control == de::WallControl::kVelocity ? a.velocity : Vec3::Zero();
+      if (a.control == de::WallControl::kServo) w.target_stress = a.stress;
+    }
+  }
+  if (fe_) {
+    if (stage.clamp) {
+      clamp_direction_ = stage.clamp->direction;
+      fe_->move_constraint(clamp_group_, stage.clamp->displacement * stage.clamp->direction, stage.clamp->velocity);
+    }
+    for (const PrescribeAction& p : stage.prescribe) {
+      const double len = p.displacement.norm();
+      if (len > 0.0) fe_->move_constraint(group_of(p.set), p.displacement, p.speed);
+    }
+  }
+}
+
+void Scene::step() {
+  if (de_) de_->step();
+  else fe_->step();
+}
+
+double Scene::time() const { return de_ ? de_->time() : fe_->time(); }
+long Scene::steps() const { return de_ ? de_->step_count() : fe_->step_count(); }
+
+double Scene::servo_error() const {
+  double e = 0.0;
+  if (de_)
+    for (const de::Wall& w : de_->walls())
+      if (w.control == de::WallControl::kServo) e = std::max(e, w.stress_error());
+  return e;
+}
+
+void Scene::measure(int stage, std::vector<double>& row) const {
+  row.resize(columns_.size());
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    const Column& col = columns_[k];
+    double v = 0.0;
+    switch (col.quantity) {
+      case Quantity::kTime: v = time(); break;
+      case Quantity::kStage: v = stage; break;
+      case Quantity::kSteps: v = static_cast<double>(steps()); break;
+      case Quantity::kUnbalanced: v = de_->unbalanced_force_ratio(); break;
+      case Quantity::kKinetic: v = de_->kinetic_energy(); break;
+      case Quantity::kWallStress: v = de_->walls()[static_cast<std::size_t>(col.index)].normal_stress(); break;
+      case Quantity::kWallPosition: {
+        const de::Wall& w = de_->walls()[static_cast<std::size_t>(col.index)];
+        v = w.displacement.dot(w.normal);
+        break;
+      }
+      case Quantity::kFeResidual: v = fe_->residual_ratio(); break;
+      case Quantity::kClampDisplacement: v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_); break;
+      case Quantity::kClampForce: v = fe_->reaction(clamp_group_).dot(clamp_direction_); break;
+      case Quantity::kSetForce: v = fe_->reaction(col.index)[col.component]; break;
+    }
+    row[k] = v;
+  }
+}
+
+}  // namespace fedem::scene

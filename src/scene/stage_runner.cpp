@@ -1,0 +1,119 @@
+#include "fedem/scene/stage_runner.hpp"
+
+namespace fedem::scene {
+
+StageRunner::StageRunner(Scene& scene, Recorder& recorder, RunnerState state)
+    : scene_(scene), recorder_(recorder), state_(std::move(state)) {}
+
+bool StageRunner::all_converged() const {
+  for (const StageResult& r : state_.results)
+    if (!r.converged) return false;
+  return true;
+}
+
+bool StageRunner::converged(const StageSpec& s) const {
+  if (scene_.has_de()) {
+    const de::Solver& de = scene_.de();
+    const Index touching = de.contact_statistics().pair_contacts + de.contact_statistics().wall_contacts;
+    // Nothing touches yet (a sample still falling): the ratio is 0 but nothing is balanced.
+    if (touching == 0 || !(de.unbalanced_force_ratio() < s.tolerances.unbalanced_force)) return false;
+    if (!(scene_.servo_error() < s.tolerances.servo_stress)) return false;
+  }
+  if (scene_.has_fe()) {
+    const fe::RelaxationSolver& fe = scene_.fe();
+    if (fe.any_constraint_moving() || !(fe.residual_ratio() <= s.tolerances.fe_residual)) return false;
+  }
+  return true;
+}
+
+void StageRunner::record() {
+  scene_.measure(state_.stage, row_);
+  recorder_.record(row_);
+  ++state_.records;
+  state_.steps_since_record = 0;
+}
+
+void StageRunner::finish_stage(const StageSpec& s, bool ok, const char* reason,
+                               const std::function<void(const Progress&)>& progress) {
+  record();
+  StageResult r;
+  r.name = s.name;
+  r.converged = ok;
+  r.steps = state_.stage_steps;
+  r.end_time = scene_.time();
+  r.unbalanced_force = scene_.has_de() ? scene_.de().unbalanced_force_ratio() : 0.0;
+  r.fe_residual = scene_.has_fe() ? scene_.fe().residual_ratio() : 0.0;
+  r.servo_error = scene_.servo_error();
+  r.reason = reason;
+  const CaseDescription& c = scene_.description();
+  recorder_.stage_end(state_.stage, r, scene_, s.snapshot && c.outputs.snapshots);
+  state_.results.push_back(r);
+  if (progress) {
+    Progress p;
+    p.stage = state_.stage;
+    p.stage_count = static_cast<int>(c.stages.size());
+    p.spec = &s;
+    p.stage_steps = r.steps;
+    p.time = r.end_time;
+    p.unbalanced_force = r.unbalanced_force;
+    p.fe_residual = r.fe_residual;
+    p.servo_error = r.servo_error;
+    p.finished = &state_.results.back();
+    progress(p);
+  }
+  ++state_.stage;
+  state_.stage_started = false;
+  state_.stage_steps = 0;
+}
+
+StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::function<void(const Progress&)>& progress,
+                                      long stop_at_step) {
+  const CaseDescription& c = scene_.description();
+  const int n = static_cast<int>(c.stages.size());
+  while (state_.stage < n) {
+    const StageSpec& s = c.stages[static_cast<std::size_t>(state_.stage)];
+    if (!state_.stage_started) {
+      scene_.start_stage(s);
+      state_.stage_started = true;
+      state_.stage_steps = 0;
+      state_.stage_start_time = scene_.time();
+    }
+    for (;;) {
+      if (stop && stop->load(std::memory_order_relaxed)) return Outcome::kInterrupted;
+      if (stop_at_step >= 0 && scene_.steps() >= stop_at_step) return Outcome::kInterrupted;
+      if (state_.stage_steps >= s.limits.max_steps) {
+        finish_stage(s, false, "step limit", progress);
+        break;
+      }
+      if (s.limits.max_time > 0.0 && scene_.time() - state_.stage_start_time >= s.limits.max_time) {
+        finish_stage(s, false, "time limit", progress);
+        break;
+      }
+      scene_.step();
+      ++state_.stage_steps;
+      if (++state_.steps_since_record >= c.outputs.every_steps) record();
+      if (state_.stage_steps % s.check_every == 0) {
+        const bool ok = converged(s);
+        if (progress && !ok) {
+          Progress p;
+          p.stage = state_.stage;
+          p.stage_count = n;
+          p.spec = &s;
+          p.stage_steps = state_.stage_steps;
+          p.time = scene_.time();
+          p.unbalanced_force = scene_.has_de() ? scene_.de().unbalanced_force_ratio() : 0.0;
+          p.fe_residual = scene_.has_fe() ? scene_.fe().residual_ratio() : 0.0;
+          p.servo_error = scene_.servo_error();
+          progress(p);
+        }
+        if (ok) {
+          finish_stage(s, true, "converged", progress);
+          break;
+        }
+      }
+    }
+  }
+  return Outcome::kFinished;
+}
+
+}  // namespace fedem::scene
