@@ -56,15 +56,23 @@ class Reporter {
     for (const std::string& o : overridden_)
       if (path == o || path.starts_with(o + ".") || path.starts_with(o + "["))
         return source_ + ": " + path + " (--set): ";
+    // A value the schema filled in: point at the map it was added to.
+    for (auto it = defaulted_.rbegin(); it != defaulted_.rend(); ++it)
+      if (path == it->first || path.starts_with(it->first + ".") || path.starts_with(it->first + "["))
+        return source_ + (it->second.line >= 0 ? ":" + std::to_string(it->second.line + 1) : std::string()) + ": " + path +
+               " (default): ";
     const YAML::Mark m = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
     if (m.line >= 0) return source_ + ":" + std::to_string(m.line + 1) + ": " + (path.empty() ? "" : path + ": ");
     return source_ + ": " + (path.empty() ? "" : path + ": ");
   }
   [[nodiscard]] const std::string& source() const { return source_; }
+  /// Remember that the schema filled `path` into a map at `parent`.
+  void note_default(const std::string& path, const YAML::Mark& parent) const { defaulted_.emplace_back(path, parent); }
 
  private:
   std::string source_;
   std::set<std::string> overridden_;
+  mutable std::vector<std::pair<std::string, YAML::Mark>> defaulted_;
 };
 
 // ---- Schema validation ----------------------------------------------------------------------
@@ -169,6 +177,7 @@ void validate_map(YAML::Node map, const std::string& pattern, const std::string&
     if (k->presence == Presence::kRequired)
       rep.fail(map, join(path, name), "missing required key '" + name + "'" + (path.empty() ? "" : " in " + path));
     if (k->presence != Presence::kDefault) continue;
+    rep.note_default(join(path, name), map.Mark());
     if (k->type == KeyType::kSection) {
       YAML::Node created(YAML::NodeType::Map);
       validate_map(created, std::string(k->path), join(path, name), rep);
@@ -407,7 +416,7 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       w.servo_relaxation = n["servo_relaxation"].as<double>();
       w.max_speed = n["max_speed"].as<double>();
       if (w.control == de::WallControl::kServo && !(w.area > 0.0))
-        rep.fail(n["area"] ? n["area"] : n, p + ".area", "a servo wall needs area > 0");
+        rep.fail(n["area"], p + ".area", "a servo wall needs area > 0");
       add_wall(w, n["name"], p + ".name");
     }
   }

@@ -1,0 +1,161 @@
+// The HDF5 output read back with the HDF5 C API (and with h5py where Debian's python3 has it),
+// and its XDMF companion: well-formed, naming datasets that exist with the sizes it states.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <map>
+#include <regex>
+#include <vector>
+
+#include "fedem/build_info.hpp"
+#include "unit/cli/cli_support.hpp"
+
+namespace {
+
+using fedem::test::read_file;
+using fedem::test::run_fedem;
+using fedem::test::ScratchDir;
+using fedem::test::small_de_case;
+using fedem::test::write_file;
+
+std::string string_attribute(hid_t loc, const char* name) {
+  const hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+  if (a < 0) return "<missing>";
+  const hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  char* p = nullptr;
+  H5Aread(a, t, &p);
+  std::string s = p ? p : "";
+  H5free_memory(p);
+  H5Tclose(t);
+  H5Aclose(a);
+  return s;
+}
+
+std::vector<hsize_t> dims_of(hid_t file, const std::string& path) {
+  const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  if (d < 0) return {};
+  const hid_t s = H5Dget_space(d);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(s)));
+  H5Sget_simple_extent_dims(s, dims.data(), nullptr);
+  H5Sclose(s);
+  H5Dclose(d);
+  return dims;
+}
+
+std::vector<std::string> children(hid_t file, const std::string& group) {
+  std::vector<std::string> names;
+  const hid_t g = H5Gopen2(file, group.c_str(), H5P_DEFAULT);
+  H5G_info_t info;
+  H5Gget_info(g, &info);
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char buf[256];
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+    names.emplace_back(buf);
+  }
+  H5Gclose(g);
+  return names;
+}
+
+/// Minimal XML well-formedness: every start tag is closed in order, attributes are quoted.
+bool well_formed(const std::string& xml, std::string& why) {
+  std::vector<std::string> open;
+  const std::regex tag("<(/?)([A-Za-z_][A-Za-z0-9_]*)((?:\\s+[A-Za-z_]+=\"[^\"<]*\")*)\\s*(/?)>");
+  std::size_t pos = xml.find("?>");
+  if (xml.rfind("<?xml", 0) != 0 || pos == std::string::npos) return why = "no XML declaration", false;
+  pos += 2;
+  for (auto it = std::sregex_iterator(xml.begin() + static_cast<long>(pos), xml.end(), tag); it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    if (m[1] == "/") {
+      if (open.empty() || open.back() != m[2]) return why = "unbalanced </" + m[2].str() + ">", false;
+      open.pop_back();
+    } else if (m[4] != "/") {
+      open.push_back(m[2]);
+    }
+  }
+  if (!open.empty()) return why = "unclosed <" + open.back() + ">", false;
+  if (xml.find('<', xml.rfind('>') + 1) != std::string::npos) return why = "stray '<'", false;
+  return true;
+}
+
+TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
+  ScratchDir dir;
+  const std::string case_text = small_de_case(4000, 4000);
+  write_file(dir.file("case.yaml"), case_text);
+  const auto r = run_fedem(dir.path().string(), "case.yaml -o out.h5 -q");
+  ASSERT_EQ(r.status, 0) << r.output;
+
+  const hid_t f = H5Fopen(dir.file("out.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(string_attribute(f, "format"), "fedem-output");
+  EXPECT_EQ(string_attribute(f, "case_text"), case_text);
+  EXPECT_EQ(string_attribute(f, "fedem_version"), fedem::build::version);
+  EXPECT_EQ(string_attribute(f, "compiler"), fedem::build::compiler);
+  EXPECT_NE(string_attribute(f, "case_effective").find("local_damping: 0.2"), std::string::npos);
+
+  // Series: one chunked, extendible 1-D dataset each, with units, all of one length.
+  const auto series = children(f, "/series");
+  std::map<std::string, std::string> expected_units{{"time", "s"}, {"stage", "-"}, {"unbalanced_force", "-"},
+                                                    {"kinetic_energy", "J"}, {"wall_z_max_stress", "Pa"},
+                                                    {"wall_z_max_position", "m"}};
+  for (const auto& [name, unit] : expected_units) {
+    ASSERT_NE(std::find(series.begin(), series.end(), name), series.end()) << name;
+    const hid_t d = H5Dopen2(f, ("/series/" + name).c_str(), H5P_DEFAULT);
+    EXPECT_EQ(string_attribute(d, "units"), unit) << name;
+    const hid_t plist = H5Dget_create_plist(d);
+    EXPECT_EQ(H5Pget_layout(plist), H5D_CHUNKED) << name;
+    H5Pclose(plist);
+    const hid_t s = H5Dget_space(d);
+    hsize_t dim = 0, max = 0;
+    EXPECT_EQ(H5Sget_simple_extent_dims(s, &dim, &max), 1);
+    EXPECT_EQ(max, H5S_UNLIMITED) << name;
+    H5Sclose(s);
+    H5Dclose(d);
+  }
+  const hsize_t records = dims_of(f, "/series/time").at(0);
+  for (const auto& name : series) EXPECT_EQ(dims_of(f, "/series/" + name).at(0), records) << name;
+  // Stages table; its steps sum to the recorded step count at the end.
+  EXPECT_EQ(dims_of(f, "/stages/converged").at(0), 2u);
+  EXPECT_EQ(dims_of(f, "/stages/name").at(0), 2u);
+  // Snapshots: 64 particles at each stage end.
+  EXPECT_EQ(children(f, "/snapshots"), (std::vector<std::string>{"stage_000", "stage_001"}));
+  EXPECT_EQ(dims_of(f, "/snapshots/stage_001/particles/position"), (std::vector<hsize_t>{64, 3}));
+  EXPECT_EQ(dims_of(f, "/snapshots/stage_001/particles/radius"), (std::vector<hsize_t>{64}));
+  EXPECT_FALSE(H5Lexists(f, "/snapshots/stage_001/mesh", H5P_DEFAULT) > 0);  // DE-only: no mesh
+  // Summary group.
+  const hid_t sg = H5Gopen2(f, "/summary", H5P_DEFAULT);
+  ASSERT_GE(sg, 0);
+  for (const char* a : {"wall_seconds", "cpu_seconds", "particles", "elements", "de_steps", "stages", "converged"})
+    EXPECT_GT(H5Aexists(sg, a), 0) << a;
+  H5Gclose(sg);
+
+  // XDMF: well-formed; every DataItem names a dataset of out.h5 with the stated dimensions.
+  const std::string xmf = read_file(dir.file("out.xmf"));
+  std::string why;
+  EXPECT_TRUE(well_formed(xmf, why)) << why;
+  const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
+  int items = 0;
+  for (auto it = std::sregex_iterator(xmf.begin(), xmf.end(), item); it != std::sregex_iterator(); ++it, ++items) {
+    EXPECT_EQ((*it)[2], "out.h5");
+    const auto dims = dims_of(f, (*it)[3]);
+    ASSERT_FALSE(dims.empty()) << "XDMF names a missing dataset " << (*it)[3];
+    std::string stated;
+    for (std::size_t k = 0; k < dims.size(); ++k) stated += (k ? " " : "") + std::to_string(dims[k]);
+    EXPECT_EQ((*it)[1], stated) << (*it)[3];
+  }
+  EXPECT_EQ(items, 2 * 4);  // two snapshots × (geometry, radius, displacement, velocity)
+  H5Fclose(f);
+
+  // The same layout through h5py, when Debian's python3 has it.
+  if (std::system("/usr/bin/python3 -c 'import h5py' > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no h5py for /usr/bin/python3";
+  }
+  const std::string script = std::string(FEDEM_SOURCE_DIR) + "/tests/unit/cli/read_output.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir.file("out.h5") + "' > '" + dir.file("py.log") + "' 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_file(dir.file("py.log"));
+  EXPECT_NE(read_file(dir.file("py.log")).find("stages 2 snapshots 2 particles 64"), std::string::npos)
+      << read_file(dir.file("py.log"));
+}
+
+}  // namespace
