@@ -109,11 +109,11 @@ int main(int argc, char** argv) {
   const auto t_prep = std::chrono::steady_clock::now();
   if (packing.empty()) {
     // Settle: at least the free-fall time of the lattice top (slowed by damping), then until
-    // quasi-static (unbalanced-force ratio < 0.01), at most 3 s of simulated time.
+    // quasi-static (unbalanced-force ratio < 0.01), at most 1 s of simulated time.
     double top = 0.0;
     for (const Vec3& x : s.particles().position) top = std::max(top, x.z());
     const long min_steps = static_cast<long>(1.3 * std::sqrt(2.0 * top / (9.81 * (1.0 - settings.local_damping))) / dt);
-    const long limit = static_cast<long>(3.0 / dt);
+    const long limit = static_cast<long>(1.0 / dt);
     while (s.step_count() < limit) {
       s.run(2000);
       if (s.step_count() > min_steps && s.unbalanced_force_ratio() < 0.01) break;
