@@ -1,0 +1,104 @@
+#include "fedem/de/deposition.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fedem/core/error.hpp"
+#include "fedem/de/size_distribution.hpp"
+#include "fedem/de/solver.hpp"
+
+using fedem::Vec3;
+using namespace fedem::de;
+
+namespace {
+
+/// Table 2's footing sand (η_r 0.1: not given in the paper) and smooth rigid walls.
+struct Scene {
+  Solver solver;
+  int sand = -1, wall = -1;
+  Scene() {
+    Material m;
+    m.name = "footing sand";
+    m.density = 2650.0;
+    m.young_modulus = 38e6;
+    m.stiffness_ratio = 0.25;
+    m.friction = 0.68;
+    m.rolling_stiffness = 0.01;
+    m.rolling_limit = 0.1;
+    sand = solver.materials().add(m);
+    Material w = m;
+    w.name = "smooth wall";
+    w.friction = 0.0;
+    w.rolling_stiffness = 0.0;
+    w.rolling_limit = 0.0;
+    wall = solver.materials().add(w);
+  }
+};
+
+}  // namespace
+
+TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
+  // Two 25 mm layers of the footing sand (mean diameter 10.2 mm = 20 × D50, std 2.0 mm,
+  // truncated at ±2 std) rained into a 70 × 70 mm box: about 120 spheres per layer.
+  Scene s;
+  const auto sizes = SizeDistribution::truncated_normal(10.2e-3, 2.0e-3, 6.2e-3, 14.2e-3);
+  const Box box(Vec3::Zero(), Vec3(0.07, 0.07, 0.3));
+  DepositionSettings ds;
+  ds.layer_thickness = 0.025;
+  ds.cloud_solid_fraction = 0.35;
+  ds.seed = 5;
+  std::vector<LayerReport> seen;
+  const auto hook = [&](Solver& solver, const LayerReport& lr) {
+    // Between layers the bed is at rest and lies below the reported surface: the place a
+    // geogrid would be laid.
+    EXPECT_LT(solver.unbalanced_force_ratio(), ds.equilibrium_tolerance);
+    for (fedem::Index i = 0; i < solver.particles().size(); ++i)
+      EXPECT_LE(solver.particles().position[static_cast<std::size_t>(i)].z() +
+                    solver.particles().radius[static_cast<std::size_t>(i)],
+                lr.surface);
+    seen.push_back(lr);
+  };
+  const DepositionReport r = deposit_layers(s.solver, box, sizes, s.sand, s.wall, 2, ds, hook);
+  ASSERT_TRUE(r.converged);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].layer, 0);
+  EXPECT_EQ(seen[1].layer, 1);
+  EXPECT_GT(seen[1].surface, seen[0].surface);
+  EXPECT_EQ(seen[1].particles, seen[0].added + seen[1].added);
+
+  // The floor carries the weight: the side walls are frictionless (their force is horizontal,
+  // exactly), and at a quasi-static state (unbalanced-force ratio < 0.01) the particles'
+  // remaining accelerations are a small random-signed residual, so the floor's upward
+  // reaction equals Σ m g to within 1 %.
+  const ParticleSet& p = s.solver.particles();
+  double weight = 0.0;
+  for (fedem::Index i = 0; i < p.size(); ++i) weight += p.mass[static_cast<std::size_t>(i)] * 9.81;
+  const auto& walls = s.solver.walls();
+  ASSERT_EQ(walls.size(), 5u);  // -x, +x, -y, +y, floor
+  for (std::size_t w = 0; w < 4; ++w) EXPECT_EQ(walls[w].force.z(), 0.0) << walls[w].name;
+  const double floor_load = -walls[4].force.z();  // force on the wall is downward
+  EXPECT_NEAR(floor_load, weight, 0.01 * weight);
+
+  // A poured bed of frictional spheres in a narrow smooth box: looser than random close
+  // packing (0.36) and denser than a suspension; the layer thickness matches its porosity
+  // (solid volume over plan area and solid fraction) within one largest diameter.
+  const double n = seen[1].bed_porosity;
+  EXPECT_GT(n, 0.36);
+  EXPECT_LT(n, 0.50);
+  double solid = 0.0;
+  for (fedem::Index i = 0; i < p.size(); ++i) solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[static_cast<std::size_t>(i)], 3);
+  const double height = solid / (box.sizes().x() * box.sizes().y() * (1.0 - n));
+  EXPECT_NEAR(seen[1].surface, height, sizes.max_diameter());
+}
+
+TEST(Deposition, RejectsACloudAboveTheBox) {
+  Scene s;
+  const auto sizes = SizeDistribution::truncated_normal(10.2e-3, 2.0e-3, 6.2e-3, 14.2e-3);
+  const Box low(Vec3::Zero(), Vec3(0.07, 0.07, 0.05));
+  EXPECT_THROW(deposit_layers(s.solver, low, sizes, s.sand, s.wall, 1), fedem::InputError);
+  s.solver.settings().gravity = Vec3::Zero();
+  const Box box(Vec3::Zero(), Vec3(0.07, 0.07, 0.3));
+  EXPECT_THROW(deposit_layers(s.solver, box, sizes, s.sand, s.wall, 1), fedem::InputError);
+}

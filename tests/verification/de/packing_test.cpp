@@ -1,0 +1,113 @@
+#include "fedem/de/packing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fedem/core/error.hpp"
+#include "fedem/de/size_distribution.hpp"
+#include "fedem/de/solver.hpp"
+
+using fedem::Vec3;
+using namespace fedem::de;
+
+namespace {
+
+/// Table 1's pullout sand (η_r 0.1, the project's choice) and a smooth rigid wall.
+struct Scene {
+  Solver solver;
+  int sand = -1, wall = -1;
+  Scene() {
+    Material m;
+    m.name = "pullout sand";
+    m.density = 2640.0;
+    m.young_modulus = 100e6;
+    m.stiffness_ratio = 0.1;
+    m.friction = 0.54;
+    m.rolling_stiffness = 0.05;
+    m.rolling_limit = 0.1;
+    sand = solver.materials().add(m);
+    Material w = m;
+    w.name = "smooth wall";
+    w.friction = 0.0;
+    w.rolling_stiffness = 0.0;
+    w.rolling_limit = 0.0;
+    wall = solver.materials().add(w);
+  }
+};
+
+std::vector<double> radii_for(const Box& box, double porosity, std::uint64_t seed) {
+  const auto sizes = SizeDistribution::truncated_normal(5.1e-3, 1.0e-3, 3.1e-3, 7.1e-3);
+  std::vector<double> r = sizes.sample_volume((1.0 - porosity) * box.volume(), seed);
+  for (double& x : r) x *= 0.5;
+  return r;
+}
+
+}  // namespace
+
+TEST(Packing, ReachesTargetPorosityInSmoothBoxAndEndsInEquilibrium) {
+  // About 800 spheres of the pullout sand in a 45 mm cube (9 mean diameters). The target 0.42
+  // lies above this small box's frictionless jamming porosity (walls loosen the layer next to
+  // them; the paper's 0.39 needs a larger box, as in fedem-run --demo pullout-sand).
+  Scene s;
+  const Box box(Vec3::Zero(), Vec3::Constant(0.045));
+  const double target = 0.42;
+  const auto radii = radii_for(box, target, 3);
+  PackingSettings ps;
+  ps.target_porosity = target;
+  ps.seed = 3;
+  const PackingReport r = pack_box(s.solver, box, radii, s.sand, s.wall, ps);
+  ASSERT_TRUE(r.converged) << r.message;
+
+  // Issue requirement: the target porosity within 0.01 in a box with smooth walls.
+  EXPECT_NEAR(r.porosity, target, 0.01);
+  // Independently: every sphere is in the box and the sphere volumes over the box volume
+  // (wall overlaps are a tiny fraction of a radius) give the same porosity.
+  const ParticleSet& p = s.solver.particles();
+  ASSERT_EQ(p.size(), static_cast<fedem::Index>(radii.size()));
+  double solid = 0.0;
+  for (fedem::Index i = 0; i < p.size(); ++i) {
+    ASSERT_TRUE(box.contains(p.position[static_cast<std::size_t>(i)]));
+    solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[static_cast<std::size_t>(i)], 3);
+  }
+  EXPECT_NEAR(1.0 - solid / box.volume(), target, 0.01);
+  EXPECT_NEAR(1.0 - solid / box.volume(), r.porosity, 1e-3);
+
+  // Equilibrium: the solver's unbalanced-force ratio, and, independently, Newton's third law
+  // on the box: with no gravity the six wall forces must cancel pairwise (each opposing pair
+  // within 5 % of the force on one of them: the residual is the sum of the particles' small
+  // unbalanced forces).
+  EXPECT_LT(r.unbalanced_force_ratio, ps.equilibrium_tolerance);
+  const auto& w = s.solver.walls();
+  ASSERT_EQ(w.size(), 6u);
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 f_lo = w[static_cast<std::size_t>(2 * k)].force, f_hi = w[static_cast<std::size_t>(2 * k + 1)].force;
+    EXPECT_GT(w[static_cast<std::size_t>(2 * k)].normal_stress(), 0.0) << "the packing must load its walls";
+    EXPECT_NEAR(f_lo[k] + f_hi[k], 0.0, 0.05 * std::abs(f_lo[k])) << "axis " << k;
+  }
+  // A load-bearing frictional packing: its non-rattlers have at least d + 1 = 4 contacts each
+  // (walls included), so their mean particle-particle coordination lies between 3 and the
+  // frictionless isostatic value 6 (plus a margin for small overlaps).
+  EXPECT_GT(r.coordination.mechanical_coordination, 3.0);
+  EXPECT_LT(r.coordination.mechanical_coordination, 6.5);
+  EXPECT_LT(r.coordination.rattlers, p.size() / 3);
+
+  // Friction and gravity are given back.
+  EXPECT_EQ(s.solver.materials().pair(s.sand, s.sand).friction, 0.54);
+  EXPECT_EQ(s.solver.materials().pair(s.sand, s.sand).rolling_limit, 0.1);
+  EXPECT_EQ(s.solver.settings().gravity, Vec3(0.0, 0.0, -9.81));
+}
+
+TEST(Packing, RejectsBadInput) {
+  Scene s;
+  const Box box(Vec3::Zero(), Vec3::Constant(0.03));
+  const auto radii = radii_for(box, 0.4, 1);
+  PackingSettings ps;
+  ps.target_porosity = 1.2;
+  EXPECT_THROW(pack_box(s.solver, box, radii, s.sand, s.wall, ps), fedem::InputError);
+  // Radii that fill less of the box than the loose placement would: growth cannot densify.
+  EXPECT_THROW(pack_box(s.solver, box, {1e-3, 1e-3}, s.sand, s.wall), fedem::InputError);
+  s.solver.particles().add(Vec3::Constant(0.01), 1e-3, s.sand, s.solver.materials());
+  EXPECT_THROW(pack_box(s.solver, box, radii, s.sand, s.wall), fedem::InputError);  // not empty
+}
