@@ -48,6 +48,12 @@ de::Material smooth_wall() {
   return m;
 }
 
+double mean_radius(const de::ParticleSet& p) {
+  double s = 0.0;
+  for (double r : p.radius) s += r;
+  return p.empty() ? 0.0 : s / static_cast<double>(p.size());
+}
+
 }  // namespace
 
 int run_pullout_sand_demo(const PulloutSandDemoOptions& o, std::ostream& out) {
@@ -79,13 +85,17 @@ int run_pullout_sand_demo(const PulloutSandDemoOptions& o, std::ostream& out) {
       << "  box        " << box.sizes().x() << " x " << box.sizes().y() << " x " << box.sizes().z()
       << " m (the 0.68 x 0.30 x 0.62 m pullout box scaled by " << scale << "), smooth rigid walls\n"
       << "  method     radius expansion to porosity " << kPorosity
-      << " without gravity, friction reduced while jammed, then restored and relaxed\n"
+      << " without gravity, friction reduced while jammed, then restored and relaxed to equilibrium\n"
       << "  threads    " << thread_count() << "\n"
       << std::flush;
 
   de::PackingSettings settings;
   settings.target_porosity = kPorosity;
   settings.seed = o.seed;
+  // Porosity is the paper's bulk figure: measure it one largest diameter away from the walls,
+  // outside the looser layer each smooth wall orders next to it (in a box a few tens of
+  // diameters wide that layer would keep the whole-box porosity above 0.39).
+  settings.measurement_margin = sizes.max_diameter();
   settings.progress_interval = 5000;
   settings.progress = [&out](const de::PackingProgress& p) {
     out << "  step " << std::setw(8) << p.step << (p.relaxing ? "  relax " : "  grow  ") << std::setprecision(5)
@@ -99,7 +109,11 @@ int run_pullout_sand_demo(const PulloutSandDemoOptions& o, std::ostream& out) {
   out << std::setprecision(4) << "result\n"
       << "  particles               " << solver.particles().size() << "\n"
       << "  porosity                " << std::fixed << std::setprecision(4) << r.porosity << std::defaultfloat
-      << " (target " << kPorosity << "; sphere volume inside the box over its volume, wall-cut spheres counted by their inside part)\n"
+      << " (target " << kPorosity << ", in the box " << settings.measurement_margin * 1e3
+      << " mm inside the walls; spheres cut by its faces count with their inside part)\n"
+      << "  porosity of whole box   " << std::fixed << std::setprecision(4) << r.box_porosity << std::defaultfloat << "\n"
+      << "  radius factor           " << std::setprecision(4) << r.radius_factor << " (final mean diameter "
+      << 2e3 * mean_radius(solver.particles()) << " mm)\n"
       << "  coordination number     " << std::setprecision(3) << r.coordination.coordination
       << " (mechanical, without " << r.coordination.rattlers << " rattlers of < 4 contacts: "
       << r.coordination.mechanical_coordination << ")\n"

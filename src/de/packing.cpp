@@ -18,6 +18,7 @@ void check(const PackingSettings& s) {
     if (!ok) throw InputError(std::string("packing settings: ") + what);
   };
   need(s.target_porosity > 0.0 && s.target_porosity < 1.0, "target_porosity must be in (0, 1)");
+  need(s.measurement_margin >= 0.0, "measurement_margin must be >= 0 m");
   need(s.initial_solid_fraction > 0.0 && s.initial_solid_fraction < 1.0 - s.target_porosity,
        "initial_solid_fraction must be in (0, 1 - target_porosity)");
   need(s.placement_attempts > 0, "placement_attempts must be > 0");
@@ -99,6 +100,10 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
     throw InputError("pack_box: the solver must start without particles and walls");
   if (radii.empty()) throw InputError("pack_box: no radii to pack");
   if (box.isEmpty() || !(box.volume() > 0.0)) throw InputError("pack_box: the box is empty");
+  const Vec3 margin = Vec3::Constant(s.measurement_margin);
+  const Box region(box.min() + margin, box.max() - margin);
+  if (!((region.sizes().array() > 0.0).all()))
+    throw InputError("pack_box: measurement_margin leaves no measurement region inside the box");
   MaterialTable& mats = solver.materials();
   if (material < 0 || material >= mats.size() || wall_material < 0 || wall_material >= mats.size())
     throw InputError("pack_box: material id out of range");
@@ -149,10 +154,8 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
   solver.initialize();
 
   auto apply_scale = [&](double scale) {
-    for (Index i = 0; i < p.size(); ++i) {
-      const double r = final_radius[static_cast<std::size_t>(p.id[static_cast<std::size_t>(i)])];
-      p.set_radius(i, scale == 1.0 ? r : scale * r, mats);
-    }
+    for (Index i = 0; i < p.size(); ++i)
+      p.set_radius(i, scale * final_radius[static_cast<std::size_t>(p.id[static_cast<std::size_t>(i)])], mats);
     solver.invalidate_neighbors();
   };
 
@@ -169,18 +172,23 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
   auto observe = [&](bool relaxing, double stress) {
     if (!s.progress || s.progress_interval <= 0 || steps < next_progress) return;
     next_progress += s.progress_interval;
-    s.progress({steps, relaxing, scale, porosity(p, box), stress, solver.unbalanced_force_ratio(), relaxing ? 1.0 : factor});
+    s.progress({steps, relaxing, scale, porosity(p, region), stress, solver.unbalanced_force_ratio(), relaxing ? 1.0 : factor});
   };
 
   // 2. Growth with friction reduced whenever the sample jams early.
-  while (scale < 1.0 && steps < s.max_steps) {
+  bool reached = false;
+  while (steps < s.max_steps) {
+    if (porosity(p, region) <= s.target_porosity) {
+      reached = true;
+      break;
+    }
     solver.run(s.growth_interval);
     steps += s.growth_interval;
     const double stress = mean_wall_stress(solver, first_wall, last_wall);
     observe(false, stress);
     const double slow = std::clamp(1.0 - stress / s.jamming_stress, 0.0, 1.0);
     if (slow > 0.0) {
-      scale = std::min(1.0, scale * (1.0 + s.growth_rate * s.growth_interval * slow));
+      scale *= 1.0 + s.growth_rate * s.growth_interval * slow;
       apply_scale(scale);
       stalled = 0;
       continue;
@@ -204,7 +212,7 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
   friction.restore();
   const long growth_end = steps;
   bool relaxed = false;
-  while (scale == 1.0 && steps < s.max_steps) {
+  while (reached && steps < s.max_steps) {
     solver.run(s.growth_interval);
     steps += s.growth_interval;
     observe(true, mean_wall_stress(solver, first_wall, last_wall));
@@ -217,13 +225,15 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
   report.converged = relaxed;
   if (jammed_frictionless) {
     std::ostringstream m;
-    m << "the sample jammed without friction at porosity " << porosity(p, box) << " above the target "
+    m << "the sample jammed without friction at porosity " << porosity(p, region) << " above the target "
       << s.target_porosity << " (radius factor " << scale << "): raise the target or enlarge the box";
     report.message = m.str();
   } else if (!relaxed) {
-    report.message = scale < 1.0 ? "max_steps reached while growing" : "max_steps reached while relaxing";
+    report.message = reached ? "max_steps reached while relaxing" : "max_steps reached while growing";
   }
-  report.porosity = porosity(p, box);
+  report.porosity = porosity(p, region);
+  report.box_porosity = porosity(p, box);
+  report.radius_factor = scale;
   report.unbalanced_force_ratio = solver.unbalanced_force_ratio();
   report.coordination = coordination_statistics(solver);
   report.mean_wall_stress = mean_wall_stress(solver, first_wall, last_wall);

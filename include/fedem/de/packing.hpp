@@ -12,11 +12,13 @@
 ///     stress, and growth resumes. A jam without friction ends the packing unconverged: the
 ///     target lies below the frictionless jamming porosity of that box (walls loosen the
 ///     packing next to them, so a box of a few diameters cannot be as dense as a large one);
-///  3. at s = 1 the spheres have the radii asked for and the porosity is the target (the
-///     radii were drawn to fill (1 − n) of the box volume: see
-///     SizeDistribution::sample_volume); the particles' friction is restored to its material
-///     value and the sample relaxes until the unbalanced-force ratio is below
-///     `equilibrium_tolerance`.
+///  3. growth stops as soon as the porosity of the measurement region (the box, or the box
+///     shrunk by `measurement_margin` on every side to leave out the looser layer along the
+///     walls) is at or below the target. If the radii were drawn to fill (1 − n) of the box
+///     (SizeDistribution::sample_volume) and the region is the whole box, that happens at
+///     s ≈ 1; with a margin, at some s < 1, which the report gives. Then the particles'
+///     friction is restored to its material value and the sample relaxes until the
+///     unbalanced-force ratio is below `equilibrium_tolerance`.
 ///
 /// Gravity is off throughout (the solver's setting is restored on return): the sample is an
 /// isotropic, weightless packing held by the walls. Walls are frictionless (their material
@@ -36,16 +38,17 @@ class Solver;
 /// A snapshot passed to PackingSettings::progress during the run.
 struct PackingProgress {
   long step = 0;                  ///< steps since the start of packing
-  bool relaxing = false;          ///< false while growing, true once s = 1
+  bool relaxing = false;          ///< false while growing, true once the target is reached
   double radius_factor = 0.0;     ///< s
-  double porosity = 0.0;          ///< porosity of the box at the current radii
+  double porosity = 0.0;          ///< porosity of the measurement region at the current radii
   double mean_wall_stress = 0.0;  ///< [Pa]
   double unbalanced_force_ratio = 0.0;
   double friction_factor = 1.0;   ///< current friction over the material's
 };
 
 struct PackingSettings {
-  double target_porosity = 0.39;        ///< porosity n at s = 1 (0.39 for the pullout sand) [-]
+  double target_porosity = 0.39;        ///< porosity n to reach (0.39 for the pullout sand) [-]
+  double measurement_margin = 0.0;      ///< distance of the measurement region from the walls [m]
   double initial_solid_fraction = 0.30; ///< solid fraction of the random loose placement [-]
   int placement_attempts = 2000;        ///< random tries per sphere before giving up
   std::uint64_t seed = 1;               ///< placement seed
@@ -66,7 +69,9 @@ struct PackingSettings {
 
 /// Outcome of pack_box (all measured at the end).
 struct PackingReport {
-  double porosity = 0.0;               ///< porosity of the box (sample_metrics porosity())
+  double porosity = 0.0;               ///< porosity of the measurement region (porosity())
+  double box_porosity = 0.0;           ///< porosity of the whole box
+  double radius_factor = 0.0;          ///< final radii over the radii asked for, s
   double unbalanced_force_ratio = 0.0;
   CoordinationStatistics coordination;
   double mean_wall_stress = 0.0;       ///< mean compressive normal stress on the six walls [Pa]
@@ -74,7 +79,7 @@ struct PackingReport {
   int friction_reductions = 0;
   long growth_steps = 0;
   long relaxation_steps = 0;
-  bool converged = false;              ///< s reached 1 and the sample relaxed within max_steps
+  bool converged = false;              ///< target reached and sample relaxed within max_steps
   std::string message;                 ///< why it did not converge ("" if it did)
   double time_step = 0.0;              ///< Δt at the end [s]
   double time_step_bound = 0.0;        ///< its stability bound [s]

@@ -39,8 +39,11 @@ struct CoordinationStatistics {
 
 /// Z and Z_m. A rattler is a particle with fewer than `min_contacts` touching contacts
 /// (walls included: a sphere held by a wall is held) among particles that are not rattlers;
-/// rattlers are removed repeatedly until none is left. The default 4 = d + 1 is the fewest
-/// contacts that hold a frictional sphere in 3D in general position.
-CoordinationStatistics coordination_statistics(const Solver& solver, int min_contacts = 4);
+/// rattlers are removed repeatedly until none is left. The default 2 removes what cannot
+/// carry load whatever the contact law (no contact, or a single contact whose force nothing
+/// balances), as Thornton's mechanical coordination number does, applied until no such
+/// particle is left. (4 = d + 1 would suit friction without rolling resistance; with rolling
+/// resistance stable particles can have fewer.)
+CoordinationStatistics coordination_statistics(const Solver& solver, int min_contacts = 2);
 
 }  // namespace fedem::de

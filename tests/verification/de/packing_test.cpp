@@ -47,15 +47,19 @@ std::vector<double> radii_for(const Box& box, double porosity, std::uint64_t see
 }  // namespace
 
 TEST(Packing, ReachesTargetPorosityInSmoothBoxAndEndsInEquilibrium) {
-  // About 800 spheres of the pullout sand in a 45 mm cube (9 mean diameters). The target 0.42
-  // lies above this small box's frictionless jamming porosity (walls loosen the layer next to
-  // them; the paper's 0.39 needs a larger box, as in fedem-run --demo pullout-sand).
+  // About 800 spheres of the pullout sand in a 45 mm cube (9 mean diameters), porosity
+  // measured over the whole box. The target 0.44 lies above this small box's frictionless
+  // jamming porosity (about 0.42: walls loosen the layer next to them; the paper's 0.39 is a
+  // bulk value, reached in the core of the larger box of fedem-run --demo pullout-sand).
+  // Growth starts at a quarter of the friction so that the test needs one friction reduction
+  // instead of three (a shorter run, the same algorithm).
   Scene s;
   const Box box(Vec3::Zero(), Vec3::Constant(0.045));
-  const double target = 0.42;
+  const double target = 0.44;
   const auto radii = radii_for(box, target, 3);
   PackingSettings ps;
   ps.target_porosity = target;
+  ps.initial_friction_factor = 0.25;
   ps.seed = 3;
   const PackingReport r = pack_box(s.solver, box, radii, s.sand, s.wall, ps);
   ASSERT_TRUE(r.converged) << r.message;
@@ -86,12 +90,14 @@ TEST(Packing, ReachesTargetPorosityInSmoothBoxAndEndsInEquilibrium) {
     EXPECT_GT(w[static_cast<std::size_t>(2 * k)].normal_stress(), 0.0) << "the packing must load its walls";
     EXPECT_NEAR(f_lo[k] + f_hi[k], 0.0, 0.05 * std::abs(f_lo[k])) << "axis " << k;
   }
-  // A load-bearing frictional packing: its non-rattlers have at least d + 1 = 4 contacts each
-  // (walls included), so their mean particle-particle coordination lies between 3 and the
-  // frictionless isostatic value 6 (plus a margin for small overlaps).
-  EXPECT_GT(r.coordination.mechanical_coordination, 3.0);
-  EXPECT_LT(r.coordination.mechanical_coordination, 6.5);
-  EXPECT_LT(r.coordination.rattlers, p.size() / 3);
+  // A jammed frictional packing at low stress: the mechanical coordination of its load-bearing
+  // particles lies between the isostatic limits of frictional (d + 1 = 4) and frictionless
+  // (2d = 6) spheres (Silbert et al. 2002 find about 4.5 for friction 0.5), with a minority
+  // of rattlers.
+  EXPECT_GT(r.coordination.mechanical_coordination, 4.0);
+  EXPECT_LT(r.coordination.mechanical_coordination, 6.0);
+  EXPECT_LT(r.coordination.rattlers, p.size() / 4);
+  EXPECT_NEAR(r.radius_factor, 1.0, 0.01);  // the radii asked for fill the box at the target
 
   // Friction and gravity are given back.
   EXPECT_EQ(s.solver.materials().pair(s.sand, s.sand).friction, 0.54);
