@@ -64,6 +64,23 @@ class FrictionScaler {
   std::vector<PairParameters> saved_;
 };
 
+/// Puts the solver's gravity and damping back when packing ends, also by an exception.
+class SettingsGuard {
+ public:
+  explicit SettingsGuard(SolverSettings& s) : s_(s), gravity_(s.gravity), damping_(s.local_damping) {}
+  ~SettingsGuard() {
+    s_.gravity = gravity_;
+    s_.local_damping = damping_;
+  }
+  SettingsGuard(const SettingsGuard&) = delete;
+  SettingsGuard& operator=(const SettingsGuard&) = delete;
+
+ private:
+  SolverSettings& s_;
+  Vec3 gravity_;
+  double damping_;
+};
+
 }  // namespace
 
 Index add_box_walls(Solver& solver, const Box& box, int wall_material, bool with_top) {
@@ -146,8 +163,7 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
   const Index first_wall = add_box_walls(solver, box, wall_material);
   const auto last_wall = static_cast<Index>(solver.walls().size());
 
-  const Vec3 gravity = solver.settings().gravity;
-  const double damping = solver.settings().local_damping;
+  const SettingsGuard restore_settings(solver.settings());
   solver.settings().gravity = Vec3::Zero();
   if (s.local_damping >= 0.0) solver.settings().local_damping = s.local_damping;
   solver.sort_particles_spatially();
@@ -239,10 +255,7 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
   report.mean_wall_stress = mean_wall_stress(solver, first_wall, last_wall);
   report.time_step = solver.time_step();
   report.time_step_bound = solver.time_step_report().bound;
-  // Measured above without gravity (the packing's own equilibrium); now give it back.
-  solver.settings().gravity = gravity;
-  solver.settings().local_damping = damping;
-  return report;
+  return report;  // measured without gravity (the packing's own equilibrium); the guard gives it back
 }
 
 }  // namespace fedem::de

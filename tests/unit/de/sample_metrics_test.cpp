@@ -80,13 +80,12 @@ TEST(Porosity, SimpleCubicLatticeIsOneMinusPiOverSix) {
       }
   const Box box(Vec3::Zero(), Vec3::Constant(n * a));
   EXPECT_NEAR(porosity(inside, box), 1.0 - std::numbers::pi / 6.0, 1e-13);
-  // The shifted lattice's cut spheres contribute their inside parts; the missing halves at the
-  // upper faces are exactly the parts the lower faces' spheres do not supply.
-  ParticleSet& s = shifted;
+  // Shifted by half a period, the lattice points 0..n in each direction sit on the box's faces,
+  // edges and corners: halves, quarters and eighths inside add up to n³ whole spheres.
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
       for (int k = 0; k <= n; ++k)
-        if (i == n || j == n || k == n) s.add(Vec3(i * a, j * a, k * a), r, 0, mats);
+        if (i == n || j == n || k == n) shifted.add(Vec3(i * a, j * a, k * a), r, 0, mats);
   EXPECT_NEAR(porosity(shifted, box), 1.0 - std::numbers::pi / 6.0, kQuadrature);
 }
 
