@@ -193,10 +193,19 @@ PackingReport pack_box(Solver& solver, const Box& box, const std::vector<double>
 
   // 2. Growth with friction reduced whenever the sample jams early.
   bool reached = false;
+  long skip = 0;  // growth cycles before the porosity must be measured again
   while (steps < s.max_steps) {
-    if (porosity(p, region) <= s.target_porosity) {
-      reached = true;
-      break;
+    if (skip-- <= 0) {
+      // Measuring costs a pass over the particles (slice quadrature for those on the region's
+      // edges), so it is skipped while the target is far: one cycle lowers the porosity n by at
+      // most 3 (1 − n) g (g the cycle's relative growth; grain motion shifts it far less).
+      const double n = porosity(p, region);
+      if (n <= s.target_porosity) {
+        reached = true;
+        break;
+      }
+      const double per_cycle = 3.0 * (1.0 - n) * s.growth_rate * s.growth_interval;
+      skip = static_cast<long>(0.5 * (n - s.target_porosity) / per_cycle);
     }
     solver.run(s.growth_interval);
     steps += s.growth_interval;

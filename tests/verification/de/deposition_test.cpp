@@ -81,9 +81,11 @@ TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
   const double floor_load = -walls[4].force.z();  // force on the wall is downward
   EXPECT_NEAR(floor_load, weight, 0.01 * weight);
 
-  // A poured bed of frictional spheres in a narrow smooth box: looser than random close
-  // packing (0.36) and denser than a suspension; the layer thickness matches its porosity
-  // (solid volume over plan area and solid fraction) within one largest diameter.
+  // A poured bed of frictional spheres: not denser than random close packing (0.36); in bulk
+  // it would sit near random loose packing (about 0.44 for friction 0.5-0.7), and the looser
+  // layers along the smooth walls of a box only 7 diameters wide raise that, but not to 0.50.
+  // The bed height matches its porosity (solid volume over plan area and solid fraction)
+  // within one largest diameter (the surface is the highest sphere top).
   const double n = seen[1].bed_porosity;
   EXPECT_GT(n, 0.36);
   EXPECT_LT(n, 0.50);
