@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <numbers>
 #include <ostream>
@@ -58,6 +59,8 @@ double mean_radius(const de::ParticleSet& p) {
 
 int run_pullout_sand_demo(const PulloutSandDemoOptions& o, std::ostream& out) {
   if (o.particles < 100 || o.particles > 5'000'000) throw InputError("--particles must be in [100, 5000000]");
+  if (!o.output.empty() && !o.overwrite && std::filesystem::exists(o.output))
+    throw InputError(o.output + ": exists; refusing to overwrite it (use --overwrite)");  // before the run, not after
   const auto start = std::chrono::steady_clock::now();
 
   de::Solver solver;  // Table 1: local damping 0.2 (the default)
@@ -115,7 +118,7 @@ int run_pullout_sand_demo(const PulloutSandDemoOptions& o, std::ostream& out) {
       << "  radius factor           " << std::setprecision(4) << r.radius_factor << " (final mean diameter "
       << 2e3 * mean_radius(solver.particles()) << " mm)\n"
       << "  coordination number     " << std::setprecision(3) << r.coordination.coordination
-      << " (mechanical, without " << r.coordination.rattlers << " rattlers of < 4 contacts: "
+      << " (mechanical, without " << r.coordination.rattlers << " rattlers of < 2 contacts: "
       << r.coordination.mechanical_coordination << ")\n"
       << "  unbalanced force ratio  " << r.unbalanced_force_ratio << " (tolerance " << settings.equilibrium_tolerance
       << ")\n"
@@ -134,6 +137,9 @@ int run_pullout_sand_demo(const PulloutSandDemoOptions& o, std::ostream& out) {
                    {"coordination_number", r.coordination.coordination},
                    {"mechanical_coordination_number", r.coordination.mechanical_coordination},
                    {"unbalanced_force_ratio", r.unbalanced_force_ratio},
+                   {"box_porosity", r.box_porosity},
+                   {"measurement_margin", settings.measurement_margin},
+                   {"radius_factor", r.radius_factor},
                    {"seed", static_cast<double>(o.seed)}};
     io::save_sample(o.output, solver.particles(), meta, o.overwrite);
     out << "  sample written to       " << o.output << "\n";
