@@ -3,7 +3,8 @@
 // and the secant stiffness J = (pull force / width) / strain, strain = |clamp displacement| / length,
 // is compared with the product figures the paper quotes (§3.1: SS-1 285.6 kN/m at 3 %; §4.1:
 // SS-0 182 kN/m at 2 %) for the paper's moduli (Tables 1-2: 2.8 GPa and 1.4 GPa, ν = 0.3).
-// The linear static problem is solved directly (sparse Cholesky on the free dofs).
+// The linear static problem is solved directly: the assembled K of fedem/fe/stiffness_operator.hpp,
+// reduced to the free dofs, factorised by Eigen's sparse LDLᵀ.
 #include <gtest/gtest.h>
 
 #include <Eigen/Sparse>
@@ -18,6 +19,7 @@
 #include "fedem/fe/geogrid.hpp"
 #include "fedem/fe/hex8_element.hpp"
 #include "fedem/fe/section_force.hpp"
+#include "fedem/fe/stiffness_operator.hpp"
 
 namespace fedem::fe {
 namespace {
@@ -36,19 +38,7 @@ TensileResult pull(const GeogridParams& params, const ElasticMaterial& material,
   TensileResult r{make_geogrid(params), {}, {}, 0.0, 0.0, 0.0};
   const Mesh& m = r.mesh;
   const Eigen::Index n = 3 * static_cast<Eigen::Index>(m.node_count());
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(m.element_count()) * 576);
-  for (const Hex8& h : m.elements) {
-    Hex8Coordinates x;
-    for (int a = 0; a < 8; ++a) x.col(a) = m.nodes[static_cast<std::size_t>(h[static_cast<std::size_t>(a)])];
-    const Hex8Matrix k = hex8_stiffness(x, material.elasticity_matrix(), formulation);
-    for (int a = 0; a < 24; ++a)
-      for (int b = 0; b < 24; ++b)
-        triplets.emplace_back(3 * h[static_cast<std::size_t>(a / 3)] + a % 3, 3 * h[static_cast<std::size_t>(b / 3)] + b % 3,
-                              k(a, b));
-  }
-  Eigen::SparseMatrix<double> k(n, n);
-  k.setFromTriplets(triplets.begin(), triplets.end());
+  const SparseMatrix k = assemble_stiffness(m, material, formulation);  // fe-core's assembled K (row-major)
 
   // Clamp: u = (−U, 0, 0), pulled away from the grid; far end: u = 0.
   const double clamp_u = -strain * params.length;
@@ -66,8 +56,8 @@ TensileResult pull(const GeogridParams& params, const ElasticMaterial& material,
     if (!fixed[static_cast<std::size_t>(i)]) free_of[static_cast<std::size_t>(i)] = nf++;
   std::vector<Eigen::Triplet<double>> free_triplets;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nf);
-  for (Eigen::Index col = 0; col < k.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(k, col); it; ++it) {
+  for (Eigen::Index row = 0; row < k.outerSize(); ++row)
+    for (SparseMatrix::InnerIterator it(k, row); it; ++it) {
       const Eigen::Index fr = free_of[static_cast<std::size_t>(it.row())];
       const Eigen::Index fc = free_of[static_cast<std::size_t>(it.col())];
       if (fr < 0) continue;
