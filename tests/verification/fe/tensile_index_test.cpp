@@ -11,6 +11,7 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "fedem/fe/elastic_material.hpp"
 #include "fedem/fe/geogrid.hpp"
 #include "fedem/fe/hex8_element.hpp"
+#include "fedem/fe/relaxation_solver.hpp"
 #include "fedem/fe/section_force.hpp"
 #include "fedem/fe/stiffness_operator.hpp"
 
@@ -130,6 +132,32 @@ TEST(TensileIndex, EnhancedElementGivesTheSameStiffness) {
   EXPECT_NEAR(ss0.stiffness, 182.0e3, 0.02 * 182.0e3);
   std::printf("incompatible modes: SS-1 J_FE = %.2f kN/m, SS-0 J_FE = %.2f kN/m\n", ss1.stiffness / 1e3,
               ss0.stiffness / 1e3);
+}
+
+// fe-core's dynamic relaxation (Eq. 1) of the same test converges to the direct solve: the same
+// stiffness, and the members' mean section force equals the clamp reaction / n_L. Tolerances: the
+// relaxed state's free-dof residual is 1e-6 of the reaction norm, which bounds both errors well
+// below 1e-4 (measured: 2e-5 on J, 1e-5 on the section force).
+TEST(TensileIndex, RelaxationOfThePulloutGridReachesTheDirectSolution) {
+  const GeogridParams p = pullout_ss1_geogrid();
+  const ElasticMaterial material(2.8e9, 0.3);
+  const double strain = 0.03;
+  const TensileResult direct = pull(p, material, strain);
+  RelaxationSolver solver(make_geogrid(p), material);
+  const Index clamp = solver.constrain("clamp");
+  solver.constrain("far_end");
+  solver.move_constraint(clamp, Vec3(-strain * p.length, 0, 0), std::numeric_limits<double>::infinity());
+  const RelaxationResult result = solver.run_to_convergence(1e-6, 200000);
+  ASSERT_TRUE(result.converged) << "residual ratio " << result.residual_ratio << " after " << result.steps;
+  const double pull_force = -solver.reaction(clamp).x();
+  EXPECT_NEAR(pull_force / p.width / strain, direct.stiffness, 1e-4 * direct.stiffness);
+  const SectionModel model{solver.mesh(), material};
+  const SectionPlane section{Vec3(transverse_member_x(p, 5) + 0.5 * p.length / p.transverse_count, 0, 0),
+                             Vec3::UnitX()};
+  const double per_member = pull_force / p.longitudinal_count;
+  EXPECT_NEAR(mean_longitudinal_section_force(model, solver.displacements(), section), per_member, 1e-4 * per_member);
+  std::printf("relaxation: %ld steps, J = %.3f kN/m (direct %.3f)\n", result.steps, pull_force / p.width / strain / 1e3,
+              direct.stiffness / 1e3);
 }
 
 // At equilibrium in air the members carry the whole clamp force: at any section through the rib
