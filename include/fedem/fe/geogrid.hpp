@@ -16,6 +16,7 @@
 ///
 /// Pulling the grid out of the soil moves the clamp towards −x (away from the grid), which puts
 /// the longitudinal members in tension.
+///
 /// Members are evenly pitched and centred in their pitch: longitudinal member j sits at
 /// y_j = (j + ½) width / n_L and transverse member i at x_i = (i + ½) length / n_T, so the
 /// longitudinal members end in stubs at x = 0 and x = length and the transverse members in stubs at
@@ -28,8 +29,8 @@
 /// junctions are thicker than the ribs.
 ///
 /// Rib dimensions of the presets (the paper gives none; see docs/geogrid.md): one thickness of
-/// 0.76 mm for ribs and junctions (the minimum rib thickness of Tensar's BX1100/SS-1 data sheet;
-/// the paper's "over 1300 finite elements" and "20,000 interface elements" for the pullout grid
+/// 0.76 mm for ribs and junctions (the minimum rib thickness on Tensar's BX1100 data sheet, BX1100
+/// being, from memory and unchecked, the North American name of SS-1; the paper's "over 1300 finite elements" and "20,000 interface elements" for the pullout grid
 /// match one element through a uniform thickness). The rib width (the same for both rib
 /// directions) is then set so that the in-air tensile index test on the preset mesh, with the
 /// paper's modulus, gives the product stiffness: b = 4.53 mm for SS-1 (E = 2.8 GPa, 285.6 kN/m at
