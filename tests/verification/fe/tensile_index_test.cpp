@@ -3,13 +3,15 @@
 // and the secant stiffness J = (pull force / width) / strain, strain = |clamp displacement| / length,
 // is compared with the product figures the paper quotes (§3.1: SS-1 285.6 kN/m at 3 %; §4.1:
 // SS-0 182 kN/m at 2 %) for the paper's moduli (Tables 1-2: 2.8 GPa and 1.4 GPa, ν = 0.3).
-// The linear static problem is solved directly (sparse Cholesky on the free dofs).
+// The linear static problem is solved directly: the assembled K of fedem/fe/stiffness_operator.hpp,
+// reduced to the free dofs, factorised by Eigen's sparse LDLᵀ.
 #include <gtest/gtest.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,7 +19,9 @@
 #include "fedem/fe/elastic_material.hpp"
 #include "fedem/fe/geogrid.hpp"
 #include "fedem/fe/hex8_element.hpp"
+#include "fedem/fe/relaxation_solver.hpp"
 #include "fedem/fe/section_force.hpp"
+#include "fedem/fe/stiffness_operator.hpp"
 
 namespace fedem::fe {
 namespace {
@@ -36,19 +40,7 @@ TensileResult pull(const GeogridParams& params, const ElasticMaterial& material,
   TensileResult r{make_geogrid(params), {}, {}, 0.0, 0.0, 0.0};
   const Mesh& m = r.mesh;
   const Eigen::Index n = 3 * static_cast<Eigen::Index>(m.node_count());
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(m.element_count()) * 576);
-  for (const Hex8& h : m.elements) {
-    Hex8Coordinates x;
-    for (int a = 0; a < 8; ++a) x.col(a) = m.nodes[static_cast<std::size_t>(h[static_cast<std::size_t>(a)])];
-    const Hex8Matrix k = hex8_stiffness(x, material.elasticity_matrix(), formulation);
-    for (int a = 0; a < 24; ++a)
-      for (int b = 0; b < 24; ++b)
-        triplets.emplace_back(3 * h[static_cast<std::size_t>(a / 3)] + a % 3, 3 * h[static_cast<std::size_t>(b / 3)] + b % 3,
-                              k(a, b));
-  }
-  Eigen::SparseMatrix<double> k(n, n);
-  k.setFromTriplets(triplets.begin(), triplets.end());
+  const SparseMatrix k = assemble_stiffness(m, material, formulation);  // fe-core's assembled K (row-major)
 
   // Clamp: u = (−U, 0, 0), pulled away from the grid; far end: u = 0.
   const double clamp_u = -strain * params.length;
@@ -66,8 +58,8 @@ TensileResult pull(const GeogridParams& params, const ElasticMaterial& material,
     if (!fixed[static_cast<std::size_t>(i)]) free_of[static_cast<std::size_t>(i)] = nf++;
   std::vector<Eigen::Triplet<double>> free_triplets;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nf);
-  for (Eigen::Index col = 0; col < k.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(k, col); it; ++it) {
+  for (Eigen::Index row = 0; row < k.outerSize(); ++row)
+    for (SparseMatrix::InnerIterator it(k, row); it; ++it) {
       const Eigen::Index fr = free_of[static_cast<std::size_t>(it.row())];
       const Eigen::Index fc = free_of[static_cast<std::size_t>(it.col())];
       if (fr < 0) continue;
@@ -140,6 +132,32 @@ TEST(TensileIndex, EnhancedElementGivesTheSameStiffness) {
   EXPECT_NEAR(ss0.stiffness, 182.0e3, 0.02 * 182.0e3);
   std::printf("incompatible modes: SS-1 J_FE = %.2f kN/m, SS-0 J_FE = %.2f kN/m\n", ss1.stiffness / 1e3,
               ss0.stiffness / 1e3);
+}
+
+// fe-core's dynamic relaxation (Eq. 1) of the same test converges to the direct solve: the same
+// stiffness, and the members' mean section force equals the clamp reaction / n_L. Tolerances: the
+// relaxed state's free-dof residual is 1e-6 of the reaction norm, which bounds both errors well
+// below 1e-4 (measured: 2e-5 on J, 1e-5 on the section force).
+TEST(TensileIndex, RelaxationOfThePulloutGridReachesTheDirectSolution) {
+  const GeogridParams p = pullout_ss1_geogrid();
+  const ElasticMaterial material(2.8e9, 0.3);
+  const double strain = 0.03;
+  const TensileResult direct = pull(p, material, strain);
+  RelaxationSolver solver(make_geogrid(p), material);
+  const Index clamp = solver.constrain("clamp");
+  solver.constrain("far_end");
+  solver.move_constraint(clamp, Vec3(-strain * p.length, 0, 0), std::numeric_limits<double>::infinity());
+  const RelaxationResult result = solver.run_to_convergence(1e-6, 200000);
+  ASSERT_TRUE(result.converged) << "residual ratio " << result.residual_ratio << " after " << result.steps;
+  const double pull_force = -solver.reaction(clamp).x();
+  EXPECT_NEAR(pull_force / p.width / strain, direct.stiffness, 1e-4 * direct.stiffness);
+  const SectionModel model{solver.mesh(), material};
+  const SectionPlane section{Vec3(transverse_member_x(p, 5) + 0.5 * p.length / p.transverse_count, 0, 0),
+                             Vec3::UnitX()};
+  const double per_member = pull_force / p.longitudinal_count;
+  EXPECT_NEAR(mean_longitudinal_section_force(model, solver.displacements(), section), per_member, 1e-4 * per_member);
+  std::printf("relaxation: %ld steps, J = %.3f kN/m (direct %.3f)\n", result.steps, pull_force / p.width / strain / 1e3,
+              direct.stiffness / 1e3);
 }
 
 // At equilibrium in air the members carry the whole clamp force: at any section through the rib
