@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 
 #include "fedem/core/error.hpp"
+#include "fedem/core/parallel.hpp"
 #include "fedem/de/size_distribution.hpp"
 #include "fedem/de/solver.hpp"
 
@@ -103,6 +106,42 @@ TEST(Packing, ReachesTargetPorosityInSmoothBoxAndEndsInEquilibrium) {
   EXPECT_EQ(s.solver.materials().pair(s.sand, s.sand).friction, 0.54);
   EXPECT_EQ(s.solver.materials().pair(s.sand, s.sand).rolling_limit, 0.1);
   EXPECT_EQ(s.solver.settings().gravity, Vec3(0.0, 0.0, -9.81));
+}
+
+TEST(Packing, ReportsATargetBelowTheFrictionlessJammingPorosity) {
+  // Porosity 0.30 is below random close packing: even frictionless spheres jam first. The
+  // packing must stop and say so instead of running to max_steps or pretending success.
+  Scene s;
+  const Box box(Vec3::Zero(), Vec3::Constant(0.03));
+  const auto radii = radii_for(box, 0.30, 2);
+  PackingSettings ps;
+  ps.target_porosity = 0.30;
+  ps.initial_friction_factor = 0.0;
+  const PackingReport r = pack_box(s.solver, box, radii, s.sand, s.wall, ps);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.message.find("jammed without friction"), std::string::npos) << r.message;
+  EXPECT_GT(r.porosity, 0.34);  // where it jammed: no denser than random close packing allows
+  EXPECT_LT(r.radius_factor, 1.0);
+}
+
+TEST(Packing, IsBitwiseIdenticalForOneAndTwoThreads) {
+  auto run = [](int threads) {
+    fedem::set_thread_count(threads);
+    Scene s;
+    const Box box(Vec3::Zero(), Vec3::Constant(0.03));
+    PackingSettings ps;
+    ps.target_porosity = 0.46;
+    ps.initial_friction_factor = 0.25;
+    const PackingReport r = pack_box(s.solver, box, radii_for(box, 0.46, 4), s.sand, s.wall, ps);
+    EXPECT_TRUE(r.converged) << r.message;
+    return std::make_pair(s.solver.state_checksum(), s.solver.step_count());
+  };
+  const int before = fedem::thread_count();
+  const auto one = run(1);
+  const auto two = run(2);
+  fedem::set_thread_count(before);
+  EXPECT_EQ(one.first, two.first);
+  EXPECT_EQ(one.second, two.second);
 }
 
 TEST(Packing, RejectsBadInput) {
