@@ -99,11 +99,15 @@ DepositionReport deposit_layers(Solver& solver, const Box& box, const SizeDistri
     LayerReport lr;
     lr.layer = layer;
     lr.added = static_cast<Index>(diameters.size());
+    auto advance = [&](long n) {
+      if (s.advance) s.advance(solver, n);
+      else solver.run(n);
+    };
     long steps = 0;
-    solver.run(min_steps);
+    advance(min_steps);
     steps += min_steps;
     while (steps < s.max_steps_per_layer) {
-      solver.run(s.check_interval);
+      advance(s.check_interval);
       steps += s.check_interval;
       if (solver.unbalanced_force_ratio() < s.equilibrium_tolerance) {
         lr.settled = true;

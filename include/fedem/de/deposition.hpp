@@ -31,6 +31,9 @@ struct DepositionSettings {
   double equilibrium_tolerance = 0.01; ///< unbalanced-force ratio of a settled layer
   int check_interval = 100;            ///< steps between convergence checks
   long max_steps_per_layer = 1'000'000;
+  /// Advances the scene by n DE steps; empty = solver.run(n). A coupled scene (a geogrid laid
+  /// by the hook) passes its own stepper so the grid takes part in the settling.
+  std::function<void(Solver&, long)> advance;
 };
 
 /// The state after one layer has settled.

@@ -4,9 +4,9 @@
 ///
 ///  1. the spheres are placed at random, without overlaps, at radii s₀ r_i (s₀ < 1 chosen so
 ///     the loose solid fraction is `initial_solid_fraction`);
-///  2. the common radius factor s grows towards 1 by at most `growth_rate` per step, slowed
-///     in proportion as the mean wall stress approaches `jamming_stress`. When the sample
-///     jams before s = 1 (stress at the limit and the unbalanced-force ratio below
+///  2. the common radius factor s grows by at most `growth_rate` per step, slowed in
+///     proportion as the mean wall stress approaches `jamming_stress`. When the sample
+///     jams before the target (stress at the limit and the unbalanced-force ratio below
 ///     `jamming_ratio`, or stalled for `jamming_steps`), the particle friction is multiplied
 ///     by `friction_reduction` so the grains slide into a denser arrangement under the wall
 ///     stress, and growth resumes. A jam without friction ends the packing unconverged: the
@@ -20,9 +20,11 @@
 ///     friction is restored to its material value and the sample relaxes until the
 ///     unbalanced-force ratio is below `equilibrium_tolerance`.
 ///
-/// Gravity is off throughout (the solver's setting is restored on return): the sample is an
-/// isotropic, weightless packing held by the walls. Walls are frictionless (their material
-/// should have friction 0, as the paper's smooth rigid box).
+/// Gravity is off throughout (the solver's gravity and damping are restored on return): the
+/// sample is an isotropic, weightless packing held by the walls at about `jamming_stress`.
+/// Walls should be frictionless (a wall material of friction 0, as the paper's smooth rigid
+/// box). While friction is reduced, the rolling limit η_r is reduced by the same factor (a
+/// rolling moment capped above the sliding limit would hold what friction no longer holds).
 #include <cstdint>
 #include <functional>
 #include <string>

@@ -49,6 +49,11 @@ TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
   ds.layer_thickness = 0.025;
   ds.cloud_solid_fraction = 0.35;
   ds.seed = 5;
+  long advanced = 0;  // the scene's own stepper (a coupled scene's) is the one used
+  ds.advance = [&](Solver& solver, long n) {
+    advanced += n;
+    solver.run(n);
+  };
   std::vector<LayerReport> seen;
   const auto hook = [&](Solver& solver, const LayerReport& lr) {
     // Between layers the bed is at rest and lies below the reported surface: the place a
@@ -67,6 +72,8 @@ TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
   EXPECT_EQ(seen[1].layer, 1);
   EXPECT_GT(seen[1].surface, seen[0].surface);
   EXPECT_EQ(seen[1].particles, seen[0].added + seen[1].added);
+  EXPECT_EQ(advanced, seen[0].steps + seen[1].steps);
+  EXPECT_EQ(advanced, s.solver.step_count());
 
   // The floor carries the weight: the side walls are frictionless (their force is horizontal,
   // exactly), and at a quasi-static state (unbalanced-force ratio < 0.01) the particles'
