@@ -4,8 +4,10 @@
 /// an up-scaling factor (the paper: 15× D50 for the pullout sand, 20× for the footing sand).
 ///
 /// Sampling is reproducible across standard libraries: uniforms are formed from the raw bits
-/// of std::mt19937_64 and every transform (Box-Muller, inverse CDFs) is written out here, so no
-/// std::*_distribution (whose output is implementation-defined) is involved.
+/// of std::mt19937_64 (whose sequence the C++ standard fixes) and every transform (Box-Muller,
+/// inverse CDFs) is written out here, so no std::*_distribution (whose output is
+/// implementation-defined) is involved. What remains platform-dependent is the last bit of
+/// std::log, std::cos and std::sqrt in the transforms.
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -42,10 +44,11 @@ class SizeDistribution {
 
   /// One diameter [m].
   [[nodiscard]] double sample(std::mt19937_64& rng) const;
-  /// n diameters [m] from a generator seeded with `seed` (same seed, same list, everywhere).
+  /// n diameters [m] from a generator seeded with `seed` (same seed, same list).
   [[nodiscard]] std::vector<double> sample(Index n, std::uint64_t seed) const;
   /// Diameters [m] drawn until their summed sphere volume reaches `solid_volume` [m³], then all
-  /// scaled by one common factor (within about 1/n of 1) so the sum is exactly `solid_volume`.
+  /// scaled by one common factor (within about 1/n of 1) so the sum is exactly `solid_volume`;
+  /// the bounds d_min and d_max may be crossed by that factor.
   [[nodiscard]] std::vector<double> sample_volume(double solid_volume, std::uint64_t seed) const;
 
   [[nodiscard]] double min_diameter() const { return d_min_; }  ///< smallest possible [m]
