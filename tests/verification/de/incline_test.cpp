@@ -93,9 +93,9 @@ TEST(Incline, LockedRollingSlidesAboveTheFrictionAngleAtTheCoulombAcceleration) 
     const Motion mo = on_incline(tan_theta, 0.5, 1.0, 1.0, 0.02, 0.2);
     const double a = kG * (std::sin(theta) - 0.5 * std::cos(theta));  // 0.21 and 0.84 m/s²
     // The friction sits at its cap while sliding, so the acceleration is exact up to the
-    // adiabatic ripple of the ramp (the normal and rotational springs vibrate by ~1e-4 of
-    // their load): 1 % of a.
-    EXPECT_NEAR(mo.acceleration, a, 0.01 * a) << "tan θ / tan φ = " << ratio;
+    // adiabatic ripple of the ramp (the normal and rotational springs vibrate by ≲1e-4 of
+    // their load): 1e-3 of a. (Measured: 4e-9.)
+    EXPECT_NEAR(mo.acceleration, a, 1e-3 * a) << "tan θ / tan φ = " << ratio;
     // It slides rather than rolls: the spin stays at the vibration level, far below the
     // a t / r ≈ 10 rad/s that rolling would reach by the end.
     EXPECT_LT(mo.max_spin, 1.0) << "tan θ / tan φ = " << ratio;
@@ -108,8 +108,9 @@ TEST(Incline, FreeSphereRollsAtFiveSeventhsGSinTheta) {
   const Motion mo = on_incline(tan_theta, 0.5, 0.0, 0.0, 0.02, 0.1);
   const double a = 5.0 / 7.0 * kG * std::sin(theta);
   // Rolling without slip needs only the friction 2/7 tan θ = 0.086 ≤ 0.5; the tangential
-  // vibration (~3e-4 m/s) averages out of the fit: 0.5 % of a.
-  EXPECT_NEAR(mo.acceleration, a, 0.005 * a);
+  // vibration (~3e-4 m/s against a a t ≈ 0.2 m/s rise) averages out of the least-squares fit
+  // to well below 1e-3 of a. (Measured: 1.5e-6.)
+  EXPECT_NEAR(mo.acceleration, a, 1e-3 * a);
 }
 
 TEST(Incline, RollingResistanceHoldsBelowEtaAndRollsAboveIt) {
@@ -123,5 +124,6 @@ TEST(Incline, RollingResistanceHoldsBelowEtaAndRollsAboveIt) {
   const double theta = std::atan(0.2);
   const Motion roll = on_incline(0.2, 0.5, beta_r, eta_r, 0.02, 0.1);
   const double a = kG * (std::sin(theta) - eta_r * std::cos(theta)) / 1.4;
-  EXPECT_NEAR(roll.acceleration, a, 0.01 * a);
+  // As for free rolling, plus the rolling spring's vibration: 1e-3 of a. (Measured: 4e-6.)
+  EXPECT_NEAR(roll.acceleration, a, 1e-3 * a);
 }

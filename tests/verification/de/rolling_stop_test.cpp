@@ -54,6 +54,7 @@ TEST(RollingResistance, RollingSphereStopsWithItsMomentCappedAtEq9) {
   // The velocity falls linearly: at 0.9 t_stop it is 0.1 v0. The contact vibrates elastically
   // (tangential and rolling springs) by ~1e-4 m/s; allow 1e-3 m/s = 1 % of v0.
   EXPECT_NEAR(p.velocity[0].x(), 0.1 * v0, 1e-3);
+  std::printf("v(0.9 t_stop) = %.6g m/s (analytical %.6g)\n", p.velocity[0].x(), 0.1 * v0);
 
   // After the stop the sphere rocks on the rolling spring, unloaded from the cap: amplitude
   // r θ_cap with θ_cap = η_r m g r / K_r ≈ 1.1e-4 rad, i.e. ~0.5 µm of the centre.
@@ -68,4 +69,6 @@ TEST(RollingResistance, RollingSphereStopsWithItsMomentCappedAtEq9) {
   EXPECT_LT(x_hi - x_lo, 4.0 * rock) << "it keeps moving";
   // Stopping distance: analytical up to the elastic rocking and one step of travel.
   EXPECT_NEAR(0.5 * (x_lo + x_hi), x_stop, 4.0 * rock + v0 * s.time_step());
+  std::printf("stop at %.6g m (analytical %.6g m), rocking range %.3g m, worst moment excess %.3g\n",
+              0.5 * (x_lo + x_hi), x_stop, x_hi - x_lo, worst_excess);
 }
