@@ -157,7 +157,8 @@ int run_case_main(int argc, char** argv) {
       "Runs the staged test a case file describes and writes its HDF5 output.\n"
       "Exit status: 0 success, 1 failed run, 2 bad input (nothing written), 130 interrupted\n"
       "(Ctrl-C: a checkpoint is written next to the output; continue with --resume).\n"
-      "Case keys: docs/case_reference.md (or --schema-markdown).\n\nOptions");
+      "Case keys: docs/case_reference.md (or --schema-markdown).\n"
+      "Demonstrations: fedem-run --demo pullout-sand --help\n\nOptions");
   std::string output, summary_path;
   std::vector<std::string> sets;
   int threads = -1;
@@ -173,8 +174,7 @@ int run_case_main(int argc, char** argv) {
       ("overwrite", "replace an existing output file")
       ("summary", po::value<std::string>(&summary_path), "write the summary as JSON to FILE")
       ("quiet,q", "no progress or summary on screen")
-      ("schema-markdown", "print the case reference (Markdown) generated from the schema and exit")
-      ("demo", po::value<std::string>(), "run a demonstration (when the build has one)");
+      ("schema-markdown", "print the case reference (Markdown) generated from the schema and exit");
   po::options_description hidden;
   hidden.add_options()("case", po::value<std::string>(), "case file")
       ("test-interrupt-at-step", po::value<long>(&interrupt_at), "act as if interrupted after this many steps (tests)");
