@@ -50,7 +50,10 @@ if(FEDEM_WITH_OPENMP)
 endif()
 fedem_set_warnings(fedem)
 if(FEDEM_NATIVE)
-  target_compile_options(fedem PRIVATE -march=native)
+  # PUBLIC for the build tree: every target that shares Eigen objects with the library (fedem_io,
+  # the apps, the tests) must see the same vector width, or Eigen's aligned allocations made on
+  # one side are freed with the other side's rule (heap corruption seen with VectorXd members).
+  target_compile_options(fedem PUBLIC $<BUILD_INTERFACE:-march=native>)
 endif()
 
 configure_file(cmake/build_info.hpp.in ${PROJECT_BINARY_DIR}/include/fedem/build_info.hpp @ONLY)

@@ -246,10 +246,11 @@ const KeySpec* find_key(std::string_view path) {
 std::string range_text(const KeySpec& k) {
   if (k.type != KeyType::kReal && k.type != KeyType::kInt) return "";
   const bool lo = std::isfinite(k.min), hi = std::isfinite(k.max);
-  if (lo && hi) return (k.min_open ? "(" : "[") + number(k.min) + ", " + number(k.max) + (k.max_open ? ")" : "]");
-  if (lo) return (k.min_open ? "> " : ">= ") + number(k.min);
-  if (hi) return (k.max_open ? "< " : "<= ") + number(k.max);
-  return "";
+  std::ostringstream o;  // (streams: GCC 12 warns falsely on "literal" + std::string)
+  if (lo && hi) o << (k.min_open ? "(" : "[") << number(k.min) << ", " << number(k.max) << (k.max_open ? ")" : "]");
+  else if (lo) o << (k.min_open ? "> " : ">= ") << number(k.min);
+  else if (hi) o << (k.max_open ? "< " : "<= ") << number(k.max);
+  return o.str();
 }
 
 std::string schema_markdown() {
@@ -266,9 +267,9 @@ std::string schema_markdown() {
     std::string def;
     if (k.presence == Presence::kRequired) def = "*required*";
     else if (k.presence == Presence::kOptional) def = "*optional*";
-    else def = k.default_value.empty() ? "" : "`" + std::string(k.default_value) + "`";
+    else if (!k.default_value.empty()) def.append("`").append(k.default_value).append("`");
     std::string type(type_name(k.type));
-    if (k.type == KeyType::kChoice) type = "`" + std::string(k.choices) + "`";
+    if (k.type == KeyType::kChoice) type = std::string("`").append(k.choices).append("`");
     std::string meaning(k.meaning);
     for (std::size_t p = meaning.find('|'); p != std::string::npos; p = meaning.find('|', p + 2)) meaning.replace(p, 1, "\\|");
     std::string choices_md = type;

@@ -1,0 +1,121 @@
+// Interrupt and resume: a run stopped between two steps (the SIGINT path: checkpoint, exit 130)
+// and continued with --resume writes an output whose every dataset is bitwise identical to an
+// uninterrupted run's (the summary's timings excepted), for DE and FE-only cases.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cstring>
+#include <map>
+#include <vector>
+
+#include "unit/cli/cli_support.hpp"
+
+namespace {
+
+using fedem::test::run_fedem;
+using fedem::test::ScratchDir;
+using fedem::test::small_de_case;
+using fedem::test::write_file;
+
+/// Raw bytes of every dataset under `group` (strings read as text), by path.
+std::map<std::string, std::string> datasets(const std::string& file, const std::string& group) {
+  std::map<std::string, std::string> out;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0) << file;
+  if (f < 0) return out;
+  struct Ctx {
+    hid_t file;
+    std::string group;
+    std::map<std::string, std::string>* out;
+  } ctx{f, group, &out};
+  auto visit = [](hid_t loc, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    auto* c = static_cast<Ctx*>(data);
+    if (info->type != H5O_TYPE_DATASET) return 0;
+    const hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+    const hid_t type = H5Dget_type(d);
+    const hid_t space = H5Dget_space(d);
+    const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
+    std::string bytes;
+    if (H5Tis_variable_str(type) > 0) {
+      std::vector<char*> s(n);
+      if (n) H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, s.data());
+      for (char* p : s) bytes += std::string(p ? p : "") + '\0';
+      if (n) H5Dvlen_reclaim(type, space, H5P_DEFAULT, s.data());
+    } else {
+      const hid_t native = H5Tget_native_type(type, H5T_DIR_ASCEND);
+      bytes.resize(n * H5Tget_size(native));
+      if (n) H5Dread(d, native, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+      H5Tclose(native);
+    }
+    (*c->out)[c->group + "/" + name] = bytes;
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Dclose(d);
+    return 0;
+  };
+  const hid_t g = H5Gopen2(f, group.c_str(), H5P_DEFAULT);
+  H5Ovisit(g, H5_INDEX_NAME, H5_ITER_INC, visit, &ctx);
+  H5Gclose(g);
+  H5Fclose(f);
+  return out;
+}
+
+/// Run uninterrupted and interrupted-at-`step` + resumed; compare everything bitwise.
+void expect_resume_identical(const std::string& case_text, long step, const std::string& extra = "") {
+  ScratchDir dir;
+  write_file(dir.file("case.yaml"), case_text);
+  const auto full = run_fedem(dir.path().string(), "case.yaml -o full.h5 -q " + extra);
+  ASSERT_EQ(full.status, 0) << full.output;
+  const auto cut = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q --test-interrupt-at-step " + std::to_string(step) + " " + extra);
+  ASSERT_EQ(cut.status, 130) << cut.output;
+  ASSERT_TRUE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));
+  // Without --resume the interrupted output is protected like any other.
+  EXPECT_EQ(run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q").status, 2);
+  const auto resumed = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q --resume " + extra);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));  // removed once finished
+  for (const char* group : {"/series", "/stages", "/snapshots"}) {
+    const auto a = datasets(dir.file("full.h5"), group), b = datasets(dir.file("cut.h5"), group);
+    ASSERT_FALSE(a.empty()) << group;
+    ASSERT_EQ(a.size(), b.size()) << group;
+    for (const auto& [name, bytes] : a) {
+      ASSERT_TRUE(b.count(name)) << name;
+      EXPECT_TRUE(bytes == b.at(name)) << name << " differs after resume";
+    }
+  }
+  // The resumed case must be the same case.
+  EXPECT_EQ(run_fedem(dir.path().string(), "case.yaml -o full.h5 -q --overwrite --test-interrupt-at-step 10 " + extra).status, 130);
+  const auto other = run_fedem(dir.path().string(), "case.yaml -o full.h5 -q --resume --set run.local_damping=0.3 " + extra);
+  EXPECT_EQ(other.status, 2) << other.output;
+  EXPECT_NE(other.output.find("the case differs from the one the checkpoint was written for"), std::string::npos) << other.output;
+}
+
+TEST(Resume, DeCaseInterruptedInsideTheSecondStage) {
+  // The settle stage converges after 2000-odd steps; 3333 is inside the servo stage, between
+  // records, with contacts and shear history.
+  expect_resume_identical(small_de_case(20000, 6000), 3333);
+}
+
+TEST(Resume, DeCaseInterruptedInsideTheFirstStage) {
+  expect_resume_identical(small_de_case(20000, 3000), 777);
+}
+
+TEST(Resume, FeCaseInterruptedWhileTheClampMoves) {
+  const std::string fe_case =
+      "materials:\n"
+      "  structure: {young_modulus: 1.0e9, poisson_ratio: 0.3}\n"
+      "fe:\n"
+      "  mesh: geogrid\n"
+      "  geogrid: {length: 0.06, width: 0.03, longitudinal_count: 2, transverse_count: 3, elements_along: 2}\n"
+      "  fixed: [{set: far_end}]\n"
+      "stages:\n"
+      "  - name: pull\n"
+      "    clamp: {velocity: 1.0e-6, displacement: 1.0e-4, direction: [-1, 0, 0]}\n"
+      "    tolerances: {fe_residual: 1.0e-6}\n"
+      "    limits: {max_steps: 3000}\n"
+      "    check_every: 10\n"
+      "outputs: {every_steps: 20, profiles: [{name: centre, point: [0, 0.0075, 0], direction: [1, 0, 0], tolerance: 1.0}]}\n";
+  expect_resume_identical(fe_case, 5);
+}
+
+}  // namespace
