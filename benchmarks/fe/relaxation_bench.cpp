@@ -40,19 +40,32 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (i + 1 >= argc) usage("option " + a + " needs a value");
     const std::string v = argv[++i];
-    if (a == "--threads") threads = std::stoi(v);
-    else if (a == "--product" && v == "ebe") settings.product = StiffnessProduct::kElementByElement;
-    else if (a == "--product" && v == "sparse") settings.product = StiffnessProduct::kAssembledSparse;
-    else if (a == "--element" && v == "plain") settings.element = Hex8Formulation::kStandard;
-    else if (a == "--element" && v == "enhanced") settings.element = Hex8Formulation::kIncompatibleModes;
-    else if (a == "--mass" && v == "fictitious") settings.mass = MassKind::kFictitious;
-    else if (a == "--mass" && v == "physical") settings.mass = MassKind::kPhysical;
-    else if (a == "--along") grid.elements_along = std::stoi(v);
-    else if (a == "--across") grid.elements_across = std::stoi(v);
-    else if (a == "--ramp-steps") ramp_steps = std::stol(v);
-    else if (a == "--tolerance") tolerance = std::stod(v);
-    else if (a == "--max-steps") max_steps = std::stol(v);
-    else usage("unknown option or value: " + a + " " + v);
+    if (a == "--threads")
+      threads = std::stoi(v);
+    else if (a == "--product" && v == "ebe")
+      settings.product = StiffnessProduct::kElementByElement;
+    else if (a == "--product" && v == "sparse")
+      settings.product = StiffnessProduct::kAssembledSparse;
+    else if (a == "--element" && v == "plain")
+      settings.element = Hex8Formulation::kStandard;
+    else if (a == "--element" && v == "enhanced")
+      settings.element = Hex8Formulation::kIncompatibleModes;
+    else if (a == "--mass" && v == "fictitious")
+      settings.mass = MassKind::kFictitious;
+    else if (a == "--mass" && v == "physical")
+      settings.mass = MassKind::kPhysical;
+    else if (a == "--along")
+      grid.elements_along = std::stoi(v);
+    else if (a == "--across")
+      grid.elements_across = std::stoi(v);
+    else if (a == "--ramp-steps")
+      ramp_steps = std::stol(v);
+    else if (a == "--tolerance")
+      tolerance = std::stod(v);
+    else if (a == "--max-steps")
+      max_steps = std::stol(v);
+    else
+      usage("unknown option or value: " + a + " " + v);
   }
   fedem::set_thread_count(threads);
   try {
@@ -62,7 +75,8 @@ int main(int argc, char** argv) {
     solver.constrain("far_end");
     const fedem::Index clamp = solver.constrain("clamp");
     const double pull = 2.5e-3;  // [m], one pullout increment of the paper (§3.2)
-    solver.move_constraint(clamp, fedem::Vec3(pull, 0, 0), pull / (static_cast<double>(ramp_steps) * solver.time_step()));
+    solver.move_constraint(clamp, fedem::Vec3(pull, 0, 0),
+                           pull / (static_cast<double>(ramp_steps) * solver.time_step()));
     const FeTimeStepReport report = solver.time_step_report();
     const auto t1 = std::chrono::steady_clock::now();
     const RelaxationResult r = solver.run_to_convergence(tolerance, max_steps);

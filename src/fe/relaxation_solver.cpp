@@ -31,8 +31,9 @@ void check_settings(const RelaxationSettings& s, const ElasticMaterial& material
   if (!(s.time_step_safety > 0.0 && s.time_step_safety <= 1.0))
     throw InputError("relaxation settings: time_step_safety must be in (0, 1]");
   if (!(s.mass_scale >= 1.0 && std::isfinite(s.mass_scale)))
-    throw InputError("relaxation settings: mass_scale must be >= 1 (fictitious masses below the Gershgorin "
-                     "scaling would make the requested step unstable)");
+    throw InputError(
+        "relaxation settings: mass_scale must be >= 1 (fictitious masses below the Gershgorin "
+        "scaling would make the requested step unstable)");
   if (!(s.damping_coefficient >= 0.0 && std::isfinite(s.damping_coefficient)))
     throw InputError("relaxation settings: damping_coefficient must be finite and >= 0 1/s");
   if (!(s.max_displacement_ratio > 0.0)) throw InputError("relaxation settings: max_displacement_ratio must be > 0");
@@ -115,8 +116,10 @@ void RelaxationSolver::move_constraint(Index group, const Vec3& increment, doubl
   Vec3 inc = increment;
   for (int c = 0; c < 3; ++c)
     if (!g.dofs[static_cast<std::size_t>(c)]) inc(c) = 0.0;  // a free component is not driven
-  g.remaining = inc.norm();
-  g.direction = g.remaining > 0.0 ? Vec3(inc / g.remaining) : Vec3::Zero();
+  g.start = g.offset;
+  g.increment = inc;
+  g.length = inc.norm();
+  g.remaining = g.length;
   g.speed = speed;
 }
 
@@ -128,7 +131,9 @@ bool RelaxationSolver::any_constraint_moving() const {
   return std::any_of(groups_.begin(), groups_.end(), [](const ConstraintGroup& g) { return g.remaining > 0.0; });
 }
 
-Vec3 RelaxationSolver::constraint_offset(Index group) const { return groups_.at(static_cast<std::size_t>(group)).offset; }
+Vec3 RelaxationSolver::constraint_offset(Index group) const {
+  return groups_.at(static_cast<std::size_t>(group)).offset;
+}
 
 Vec3 RelaxationSolver::reaction(Index group) const {
   const ConstraintGroup& g = groups_.at(static_cast<std::size_t>(group));
@@ -138,7 +143,8 @@ Vec3 RelaxationSolver::reaction(Index group) const {
 }
 
 void RelaxationSolver::set_nodal_load(Index node, const Vec3& force) {
-  if (node < 0 || node >= node_count()) throw InputError("nodal load: node " + std::to_string(node) + " does not exist");
+  if (node < 0 || node >= node_count())
+    throw InputError("nodal load: node " + std::to_string(node) + " does not exist");
   if (!force.allFinite()) throw InputError("nodal load: non-finite force at node " + std::to_string(node));
   loads_.segment<3>(3 * node) = force;
 }
@@ -214,8 +220,10 @@ void RelaxationSolver::advance_constraints() {
   for (ConstraintGroup& g : groups_) {
     if (g.remaining <= 0.0) continue;
     const double move = std::min(g.remaining, g.speed * dt);  // speed = ∞ moves it at once
-    g.offset += move * g.direction;
     g.remaining = move >= g.remaining ? 0.0 : g.remaining - move;
+    // From the motion's start, so the final offset is start + increment to the last bit.
+    g.offset = g.remaining == 0.0 ? Vec3(g.start + g.increment)
+                                  : Vec3(g.start + ((g.length - g.remaining) / g.length) * g.increment);
   }
 }
 
@@ -311,12 +319,12 @@ void RelaxationSolver::fail(const std::string& symptom) const {
   std::ostringstream s;
   s << "FE relaxation unstable at step " << steps_ << " (t = " << time_ << " s): " << symptom << ". ";
   if (report_.ratio() > 1.0) {
-    s << "The time step dt = " << report_.step << " s exceeds the Gershgorin stability bound 2/sqrt(lambda_m) = "
-      << report_.bound << " s (ratio " << report_.ratio()
-      << ", Eqs. 2-3): reduce the step, or use fictitious masses scaled for it.";
+    s << "The time step dt = " << report_.step
+      << " s exceeds the Gershgorin stability bound 2/sqrt(lambda_m) = " << report_.bound << " s (ratio "
+      << report_.ratio() << ", Eqs. 2-3): reduce the step, or use fictitious masses scaled for it.";
   } else {
-    s << "The time step dt = " << report_.step << " s is within the stability bound " << report_.bound
-      << " s (ratio " << report_.ratio()
+    s << "The time step dt = " << report_.step << " s is within the stability bound " << report_.bound << " s (ratio "
+      << report_.ratio()
       << "): check the nodal loads and external forces for huge or non-finite values, and that the stiffness "
          "added at nodes (add_node_stiffness) covers the springs acting there.";
   }
@@ -350,9 +358,8 @@ std::vector<ProfilePoint> RelaxationSolver::displacement_profile(const Vec3& poi
     const double s = (x - point).dot(d);
     if ((x - point - s * d).norm() <= tolerance) out.push_back({n, s, x, displacement(n)});
   }
-  std::sort(out.begin(), out.end(), [](const ProfilePoint& a, const ProfilePoint& b) {
-    return a.s < b.s || (a.s == b.s && a.node < b.node);
-  });
+  std::sort(out.begin(), out.end(),
+            [](const ProfilePoint& a, const ProfilePoint& b) { return a.s < b.s || (a.s == b.s && a.node < b.node); });
   return out;
 }
 

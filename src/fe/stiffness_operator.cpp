@@ -98,12 +98,14 @@ StiffnessOperator::StiffnessOperator(const Mesh& mesh, const ElasticMaterial& ma
   incidence_start_.assign(static_cast<std::size_t>(node_count_) + 1, 0);
   for (const Hex8& c : connectivity_)
     for (Index n : c) ++incidence_start_[static_cast<std::size_t>(n) + 1];
-  for (std::size_t n = 0; n < static_cast<std::size_t>(node_count_); ++n) incidence_start_[n + 1] += incidence_start_[n];
+  for (std::size_t n = 0; n < static_cast<std::size_t>(node_count_); ++n)
+    incidence_start_[n + 1] += incidence_start_[n];
   incidence_slot_.resize(ne * 8);
   std::vector<Index> fill(incidence_start_.begin(), incidence_start_.end() - 1);
   for (std::size_t e = 0; e < ne; ++e)
     for (int a = 0; a < 8; ++a)
-      incidence_slot_[static_cast<std::size_t>(fill[static_cast<std::size_t>(connectivity_[e][static_cast<std::size_t>(a)])]++)] =
+      incidence_slot_[static_cast<std::size_t>(
+          fill[static_cast<std::size_t>(connectivity_[e][static_cast<std::size_t>(a)])]++)] =
           static_cast<Index>(8 * e) + a;
   element_forces_.assign(ne * 24, 0.0);
 }
@@ -147,7 +149,8 @@ void StiffnessOperator::apply_element_by_element(const Eigen::VectorXd& u, Eigen
   for (std::ptrdiff_t e = 0; e < ne; ++e) {
     const Hex8& c = connectivity_[static_cast<std::size_t>(e)];
     Hex8Vector ue;
-    for (int a = 0; a < 8; ++a) ue.segment<3>(3 * a) = Eigen::Map<const Eigen::Vector3d>(x + 3 * c[static_cast<std::size_t>(a)]);
+    for (int a = 0; a < 8; ++a)
+      ue.segment<3>(3 * a) = Eigen::Map<const Eigen::Vector3d>(x + 3 * c[static_cast<std::size_t>(a)]);
     Eigen::Map<Hex8Vector>(slots + 24 * e).noalias() =
         element_matrices_[static_cast<std::size_t>(matrix_of_element_[static_cast<std::size_t>(e)])] * ue;
   }
@@ -156,7 +159,8 @@ void StiffnessOperator::apply_element_by_element(const Eigen::VectorXd& u, Eigen
 #pragma omp parallel for schedule(static) if (nn >= kParallelRows / 3)
   for (Index n = 0; n < nn; ++n) {
     Eigen::Vector3d s = Eigen::Vector3d::Zero();
-    for (Index k = incidence_start_[static_cast<std::size_t>(n)]; k < incidence_start_[static_cast<std::size_t>(n) + 1]; ++k)
+    for (Index k = incidence_start_[static_cast<std::size_t>(n)]; k < incidence_start_[static_cast<std::size_t>(n) + 1];
+         ++k)
       s += Eigen::Map<const Eigen::Vector3d>(slots + 3 * incidence_slot_[static_cast<std::size_t>(k)]);
     Eigen::Map<Eigen::Vector3d>(y + 3 * n) = s;
   }

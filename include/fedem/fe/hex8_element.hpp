@@ -31,7 +31,7 @@ using Hex8Matrix = Eigen::Matrix<double, 24, 24>;
 using Hex8ShapeValues = Eigen::Matrix<double, 8, 1>;
 using Hex8ShapeGradients = Eigen::Matrix<double, 8, 3>;  ///< row i = ∇N_i (natural or global)
 using StrainDisplacement = Eigen::Matrix<double, 6, 24>;
-using Hex8GaussStress = Eigen::Matrix<double, 6, 8>;     ///< column g = σ at Gauss point g [Pa]
+using Hex8GaussStress = Eigen::Matrix<double, 6, 8>;  ///< column g = σ at Gauss point g [Pa]
 
 /// Element formulation, chosen once per model.
 enum class Hex8Formulation {

@@ -63,18 +63,18 @@ enum class DampingKind {
 };
 
 struct RelaxationSettings {
-  Hex8Formulation element = Hex8Formulation::kStandard;               ///< the paper's element by default
-  StiffnessProduct product = StiffnessProduct::kElementByElement;     ///< faster on geogrids (measured)
+  Hex8Formulation element = Hex8Formulation::kStandard;            ///< the paper's element by default
+  StiffnessProduct product = StiffnessProduct::kElementByElement;  ///< faster on geogrids (measured)
   MassKind mass = MassKind::kFictitious;
   /// Δt [s]. Physical masses: 0 = automatic (time_step_safety × bound), > 0 forced as given.
   /// Fictitious masses: the step the masses are scaled for; 0 = 1 s (the relaxation path does
   /// not depend on the scale of Δt when M is scaled with it).
   double time_step = 0.0;
-  double time_step_safety = 0.9;       ///< automatic Δt / bound, in (0, 1] (physical masses)
-  double mass_scale = 1.1;             ///< s ≥ 1 of the fictitious masses
+  double time_step_safety = 0.9;  ///< automatic Δt / bound, in (0, 1] (physical masses)
+  double mass_scale = 1.1;        ///< s ≥ 1 of the fictitious masses
   DampingKind damping = DampingKind::kAdaptive;
-  double damping_coefficient = 0.0;    ///< c [1/s] when damping is kFixed, ≥ 0
-  double max_displacement_ratio = 1.0; ///< instability: RMS |u| / bounding-box diagonal above this
+  double damping_coefficient = 0.0;     ///< c [1/s] when damping is kFixed, ≥ 0
+  double max_displacement_ratio = 1.0;  ///< instability: RMS |u| / bounding-box diagonal above this
 };
 
 /// The step in use and the Gershgorin bound it is checked against (Eqs. 2-3).
@@ -95,9 +95,9 @@ struct RelaxationResult {
 /// A node on a profile line: reference position, distance s along the line, displacement.
 struct ProfilePoint {
   Index node = 0;
-  double s = 0.0;       ///< (X − point)·direction [m]
-  Vec3 position;        ///< reference coordinates [m]
-  Vec3 displacement;    ///< [m]
+  double s = 0.0;     ///< (X − point)·direction [m]
+  Vec3 position;      ///< reference coordinates [m]
+  Vec3 displacement;  ///< [m]
 };
 
 using DofMask = std::array<bool, 3>;  ///< which of x, y, z a constraint holds
@@ -159,7 +159,7 @@ class RelaxationSolver {
   [[nodiscard]] double residual_ratio() const { return residual_ratio_; }
   [[nodiscard]] const Eigen::VectorXd& displacements() const { return u_; }  ///< [m], node-major
   [[nodiscard]] const Eigen::VectorXd& velocities() const { return v_; }     ///< [m/s], half step
-  [[nodiscard]] const Eigen::VectorXd& masses();                            ///< M_ii [kg] per dof
+  [[nodiscard]] const Eigen::VectorXd& masses();                             ///< M_ii [kg] per dof
   [[nodiscard]] Vec3 displacement(Index node) const { return u_.segment<3>(3 * node); }
   [[nodiscard]] Vec3 velocity(Index node) const { return v_.segment<3>(3 * node); }
   [[nodiscard]] Vec3 position(Index node) const {
@@ -181,7 +181,9 @@ class RelaxationSolver {
     std::vector<Index> nodes;
     DofMask dofs{};
     Vec3 offset = Vec3::Zero();     ///< moved so far [m]
-    Vec3 direction = Vec3::Zero();  ///< unit direction of the motion in progress
+    Vec3 start = Vec3::Zero();      ///< offset when the motion in progress began [m]
+    Vec3 increment = Vec3::Zero();  ///< the motion in progress [m]
+    double length = 0.0;            ///< |increment| [m]
     double remaining = 0.0;         ///< distance still to move [m]
     double speed = 0.0;             ///< [m/s]
   };
@@ -198,15 +200,15 @@ class RelaxationSolver {
   Eigen::VectorXd physical_mass_;   ///< ρ ∫ N_i dV per dof (empty for fictitious masses)
   Eigen::VectorXd node_stiffness_;  ///< k_i per dof [N/m]
   Eigen::VectorXd mass_, inv_mass_;
-  Eigen::VectorXd free_;            ///< 1 at free dofs, 0 at constrained ones
+  Eigen::VectorXd free_;  ///< 1 at free dofs, 0 at constrained ones
   Eigen::VectorXd u_, v_, internal_, loads_, external_, reactions_;
   Eigen::VectorXd previous_internal_;  ///< K x^{n−1} (adaptive damping)
-  Eigen::VectorXd base_;            ///< constrained dofs: displacement when constrained
+  Eigen::VectorXd base_;               ///< constrained dofs: displacement when constrained
   std::vector<ConstraintGroup> groups_;
   std::vector<Index> constrained_dofs_;
   std::vector<double> constrained_old_;  ///< x^n of the constrained dofs (step workspace)
-  std::vector<Index> group_of_dof_;   ///< −1 for free dofs
-  double diagonal_ = 0.0;           ///< bounding-box diagonal of the mesh [m]
+  std::vector<Index> group_of_dof_;      ///< −1 for free dofs
+  double diagonal_ = 0.0;                ///< bounding-box diagonal of the mesh [m]
   FeTimeStepReport report_;
   bool dirty_ = true;
   bool evaluated_state_settled_ = false;

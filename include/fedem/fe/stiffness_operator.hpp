@@ -20,8 +20,14 @@ namespace fedem::fe {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
-/// How f = K u is evaluated. benchmarks/fe/stiffness_product_bench.cpp measures both on geogrid
-/// meshes; the relaxation solver uses the faster (kElementByElement, see that benchmark).
+/// How f = K u is evaluated. benchmarks/fe/stiffness_product_bench.cpp measures both on the
+/// pullout grid refined from 1,368 to 22,040 elements. With shared element matrices (a generated
+/// grid has 3 distinct bricks) the EBE product took 0.4-0.55× the CPU time of the CSR product on
+/// one thread (1,368 elements: 129 vs 237 µs; 22,040: 1.7 vs 4.2 ms; a loaded 2-core machine):
+/// it reads 24 displacements and writes 24 forces per element from a cache-resident matrix, where
+/// CSR streams ~420 matrix entries and indices per element. With one matrix per element the EBE
+/// product is memory-bound and no faster than CSR at 22,040 elements. The relaxation solver
+/// therefore defaults to kElementByElement.
 enum class StiffnessProduct {
   kAssembledSparse,   ///< CSR sparse matrix-vector product, one thread per row block
   kElementByElement,  ///< gather, 24×24 element product, scatter through per-element slots
@@ -63,11 +69,11 @@ class StiffnessOperator {
   Index node_count_ = 0;
   StiffnessProduct product_;
   std::vector<Hex8Matrix, Eigen::aligned_allocator<Hex8Matrix>> element_matrices_;
-  std::vector<Index> matrix_of_element_;   ///< per element: index into element_matrices_
+  std::vector<Index> matrix_of_element_;  ///< per element: index into element_matrices_
   std::vector<Hex8> connectivity_;
-  std::vector<Index> incidence_start_;     ///< per node: first entry in incidence_slot_ (CSR)
-  std::vector<Index> incidence_slot_;      ///< 8 e + local node, ascending e per node
-  std::vector<double> element_forces_;     ///< 24 per element: EBE output slots
+  std::vector<Index> incidence_start_;  ///< per node: first entry in incidence_slot_ (CSR)
+  std::vector<Index> incidence_slot_;   ///< 8 e + local node, ascending e per node
+  std::vector<double> element_forces_;  ///< 24 per element: EBE output slots
   SparseMatrix matrix_;
 };
 

@@ -43,8 +43,8 @@ void pull_and_check(double e, double thickness, MassKind mass) {
     for (Index n : mesh.node_sets.at(set))
       for (int c = 0; c < 3; ++c) fixed[static_cast<std::size_t>(3 * n + c)] = true;
   for (Index n : mesh.node_sets.at("clamp")) prescribed.segment<3>(3 * n) = pull;
-  const Eigen::VectorXd u = fedem::fe::testing::direct_solve(solver.stiffness().matrix(),
-                                                             Eigen::VectorXd::Zero(ndof), fixed, prescribed);
+  const Eigen::VectorXd u =
+      fedem::fe::testing::direct_solve(solver.stiffness().matrix(), Eigen::VectorXd::Zero(ndof), fixed, prescribed);
   // Residual ratio 1e-8 with condition numbers up to ~1e5 (20 mm ribs 5 mm wide): 1e-4 relative.
   EXPECT_LT((solver.displacements() - u).norm() / u.norm(), 1e-4);
 }

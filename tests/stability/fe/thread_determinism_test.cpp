@@ -37,7 +37,8 @@ Snapshot run(int threads, StiffnessProduct product, MassKind mass) {
 }
 
 bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 }  // namespace
@@ -60,7 +61,7 @@ TEST_P(ThreadDeterminism, OneAndTwoThreadsGiveIdenticalBits) {
     ASSERT_EQ(std::memcmp(one.stress[e].data(), two.stress[e].data(), sizeof(double) * 48), 0) << e;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ProductsAndMasses, ThreadDeterminism,
-    ::testing::Combine(::testing::Values(StiffnessProduct::kAssembledSparse, StiffnessProduct::kElementByElement),
-                       ::testing::Values(MassKind::kPhysical, MassKind::kFictitious)));
+INSTANTIATE_TEST_SUITE_P(ProductsAndMasses, ThreadDeterminism,
+                         ::testing::Combine(::testing::Values(StiffnessProduct::kAssembledSparse,
+                                                              StiffnessProduct::kElementByElement),
+                                            ::testing::Values(MassKind::kPhysical, MassKind::kFictitious)));

@@ -87,9 +87,8 @@ TEST(Hex8Element, StrainOfALinearFieldIsExact) {
   a << 1e-3, 2e-4, -3e-4, 5e-4, -2e-3, 1e-4, 7e-4, 3e-4, 4e-4;  // u = a x
   Hex8Vector u;
   for (int i = 0; i < 8; ++i) u.segment<3>(3 * i) = a * x.col(i);
-  const Voigt6 expected = (Voigt6() << a(0, 0), a(1, 1), a(2, 2), a(0, 1) + a(1, 0), a(1, 2) + a(2, 1),
-                           a(2, 0) + a(0, 2))
-                              .finished();
+  const Voigt6 expected =
+      (Voigt6() << a(0, 0), a(1, 1), a(2, 2), a(0, 1) + a(1, 0), a(1, 2) + a(2, 1), a(2, 0) + a(0, 2)).finished();
   for (int g = 0; g < 8; ++g) {
     const Vec3 xi = hex8_gauss_point(g);
     const Mat3 j = hex8_jacobian(x, xi);
@@ -182,9 +181,8 @@ TEST(Hex8Element, GaussStressOfALinearFieldIsDEpsilon) {
   a << 1e-3, 2e-4, 0, 0, -2e-3, 1e-4, 0, 3e-4, 4e-4;
   Hex8Vector u;
   for (int i = 0; i < 8; ++i) u.segment<3>(3 * i) = a * x.col(i);
-  const Voigt6 strain = (Voigt6() << a(0, 0), a(1, 1), a(2, 2), a(0, 1) + a(1, 0), a(1, 2) + a(2, 1),
-                         a(2, 0) + a(0, 2))
-                            .finished();
+  const Voigt6 strain =
+      (Voigt6() << a(0, 0), a(1, 1), a(2, 2), a(0, 1) + a(1, 0), a(1, 2) + a(2, 1), a(2, 0) + a(0, 2)).finished();
   const Voigt6 expected = kMaterial.elasticity_matrix() * strain;
   for (auto f : {Hex8Formulation::kStandard, Hex8Formulation::kIncompatibleModes}) {
     const Hex8GaussStress s = hex8_gauss_stress(x, kMaterial.elasticity_matrix(), u, f);

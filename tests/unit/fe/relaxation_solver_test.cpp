@@ -42,7 +42,7 @@ TEST(RelaxationSolver, RejectsBadInput) {
   EXPECT_THROW(solver.constrain(std::vector<Index>{999}), fedem::InputError);
   solver.constrain("x_min", {true, false, false});
   EXPECT_THROW(solver.constrain("x_min", {true, false, false}), fedem::InputError);  // x twice
-  EXPECT_NO_THROW(solver.constrain("x_min", {false, true, true}));                 // other dofs
+  EXPECT_NO_THROW(solver.constrain("x_min", {false, true, true}));                   // other dofs
   EXPECT_THROW(solver.move_constraint(0, Vec3(1e-3, 0, 0), 0.0), fedem::InputError);
   EXPECT_THROW(solver.add_node_stiffness(0, -1.0), fedem::InputError);
   EXPECT_THROW(solver.set_nodal_load(0, Vec3(std::nan(""), 0, 0)), fedem::InputError);

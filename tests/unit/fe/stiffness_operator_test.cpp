@@ -54,7 +54,8 @@ TEST(StiffnessOperator, AssembledMatrixIsSymmetricWithRigidNullSpace) {
   for (int mode = 0; mode < 6; ++mode) {
     Eigen::VectorXd r(3 * m.node_count());
     for (Index n = 0; n < m.node_count(); ++n)
-      r.segment<3>(3 * n) = mode < 3 ? Vec3(Vec3::Unit(mode)) : Vec3(Vec3::Unit(mode - 3).cross(m.nodes[static_cast<std::size_t>(n)]));
+      r.segment<3>(3 * n) =
+          mode < 3 ? Vec3(Vec3::Unit(mode)) : Vec3(Vec3::Unit(mode - 3).cross(m.nodes[static_cast<std::size_t>(n)]));
     EXPECT_LE((k * r).norm(), 1e-12 * k.norm() * r.norm()) << mode;
   }
 }

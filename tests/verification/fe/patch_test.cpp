@@ -69,8 +69,10 @@ TEST_P(PatchTest, LinearFieldIsReproducedExactly) {
   const Voigt6 sigma = material.elasticity_matrix() * strain;
   for (Index e = 0; e < m.element_count(); ++e) {
     Hex8Vector ue;
-    for (int a = 0; a < 8; ++a) ue.segment<3>(3 * a) = u.segment<3>(3 * m.elements[static_cast<std::size_t>(e)][static_cast<std::size_t>(a)]);
-    const Hex8GaussStress s = hex8_gauss_stress(element_coordinates(m, e), material.elasticity_matrix(), ue, GetParam());
+    for (int a = 0; a < 8; ++a)
+      ue.segment<3>(3 * a) = u.segment<3>(3 * m.elements[static_cast<std::size_t>(e)][static_cast<std::size_t>(a)]);
+    const Hex8GaussStress s =
+        hex8_gauss_stress(element_coordinates(m, e), material.elasticity_matrix(), ue, GetParam());
     for (int g = 0; g < 8; ++g) EXPECT_LE((s.col(g) - sigma).cwiseAbs().maxCoeff(), 1e-9 * sigma.cwiseAbs().maxCoeff());
   }
 }
@@ -82,7 +84,8 @@ TEST_P(PatchTest, InternalForcesOfTheLinearFieldVanishAtInteriorNodes) {
   for (auto product : {StiffnessProduct::kAssembledSparse, StiffnessProduct::kElementByElement}) {
     StiffnessOperator op(m, material, GetParam(), product);
     Eigen::VectorXd u(op.dof_count()), f;
-    for (Index n = 0; n < m.node_count(); ++n) u.segment<3>(3 * n) = kTranslation + kGradient * m.nodes[static_cast<std::size_t>(n)];
+    for (Index n = 0; n < m.node_count(); ++n)
+      u.segment<3>(3 * n) = kTranslation + kGradient * m.nodes[static_cast<std::size_t>(n)];
     op.apply(u, f);
     const double scale = f.cwiseAbs().maxCoeff();
     for (Index n = 0; n < m.node_count(); ++n)

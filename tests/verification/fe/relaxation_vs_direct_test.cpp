@@ -63,7 +63,8 @@ TEST_P(RelaxationVsDirect, CantileverUnderNodalLoads) {
   for (Index n = 0; n < c.mesh.node_count(); ++n) solver.set_nodal_load(n, c.loads.segment<3>(3 * n));
   const RelaxationResult r = solver.run_to_convergence(1e-11, 400000);
   ASSERT_TRUE(r.converged) << r.residual_ratio;
-  const Eigen::VectorXd u = reference(solver, assemble_stiffness(c.mesh, material, element), c.loads, root, {}, Vec3::Zero());
+  const Eigen::VectorXd u =
+      reference(solver, assemble_stiffness(c.mesh, material, element), c.loads, root, {}, Vec3::Zero());
   EXPECT_LT(relative_error(solver.displacements(), u), 1e-6);
 }
 
@@ -93,10 +94,10 @@ TEST_P(RelaxationVsDirect, GeogridPulledByItsClamp) {
   EXPECT_NEAR(solver.reaction(far).x(), -clamp_force.x(), 1e-6 * clamp_force.x());
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ElementsAndMasses, RelaxationVsDirect,
-    ::testing::Combine(::testing::Values(Hex8Formulation::kStandard, Hex8Formulation::kIncompatibleModes),
-                       ::testing::Values(MassKind::kPhysical, MassKind::kFictitious)));
+INSTANTIATE_TEST_SUITE_P(ElementsAndMasses, RelaxationVsDirect,
+                         ::testing::Combine(::testing::Values(Hex8Formulation::kStandard,
+                                                              Hex8Formulation::kIncompatibleModes),
+                                            ::testing::Values(MassKind::kPhysical, MassKind::kFictitious)));
 
 TEST(RelaxationVsDirect, FixedDampingAtTheLowestModeConverges) {
   // Fixed c = 2 ω₁ (critical damping of the lowest mode), ω₁² the smallest eigenvalue of
@@ -128,8 +129,8 @@ TEST(RelaxationVsDirect, FixedDampingAtTheLowestModeConverges) {
   for (Index n = 0; n < c.mesh.node_count(); ++n) solver.set_nodal_load(n, c.loads.segment<3>(3 * n));
   const RelaxationResult r = solver.run_to_convergence(1e-11, 400000);
   ASSERT_TRUE(r.converged) << r.residual_ratio;
-  const Eigen::VectorXd u = reference(solver, assemble_stiffness(c.mesh, material), c.loads,
-                                      c.mesh.node_sets.at("x_min"), {}, Vec3::Zero());
+  const Eigen::VectorXd u =
+      reference(solver, assemble_stiffness(c.mesh, material), c.loads, c.mesh.node_sets.at("x_min"), {}, Vec3::Zero());
   EXPECT_LT(relative_error(solver.displacements(), u), 1e-6);
   EXPECT_DOUBLE_EQ(solver.damping_coefficient(), 2.0 * omega1);
 }

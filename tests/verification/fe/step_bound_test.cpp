@@ -110,8 +110,8 @@ TEST_P(StepBound, TheBoundStepIsStableUndamped) {
     solver.set_nodal_load(n, Vec3(1.0, 0.5, -2.0));
     load.segment<3>(3 * n) = Vec3(1.0, 0.5, -2.0);
   }
-  const Eigen::VectorXd u_static = fedem::fe::testing::direct_solve(
-      solver.stiffness().matrix(), load, fixed_dofs(m), Eigen::VectorXd::Zero(3 * m.node_count()));
+  const Eigen::VectorXd u_static = fedem::fe::testing::direct_solve(solver.stiffness().matrix(), load, fixed_dofs(m),
+                                                                    Eigen::VectorXd::Zero(3 * m.node_count()));
   double peak = 0.0;
   for (int step = 0; step < 20000; ++step) {
     solver.step();
