@@ -49,6 +49,11 @@ TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
   ds.layer_thickness = 0.025;
   ds.cloud_solid_fraction = 0.35;
   ds.seed = 5;
+  long advanced = 0;  // the scene's own stepper (a coupled scene's) is the one used
+  ds.advance = [&](Solver& solver, long n) {
+    advanced += n;
+    solver.run(n);
+  };
   std::vector<LayerReport> seen;
   const auto hook = [&](Solver& solver, const LayerReport& lr) {
     // Between layers the bed is at rest and lies below the reported surface: the place a
@@ -67,6 +72,8 @@ TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
   EXPECT_EQ(seen[1].layer, 1);
   EXPECT_GT(seen[1].surface, seen[0].surface);
   EXPECT_EQ(seen[1].particles, seen[0].added + seen[1].added);
+  EXPECT_EQ(advanced, seen[0].steps + seen[1].steps);
+  EXPECT_EQ(advanced, s.solver.step_count());
 
   // The floor carries the weight: the side walls are frictionless (their force is horizontal,
   // exactly), and at a quasi-static state (unbalanced-force ratio < 0.01) the particles'
@@ -81,9 +88,11 @@ TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
   const double floor_load = -walls[4].force.z();  // force on the wall is downward
   EXPECT_NEAR(floor_load, weight, 0.01 * weight);
 
-  // A poured bed of frictional spheres in a narrow smooth box: looser than random close
-  // packing (0.36) and denser than a suspension; the layer thickness matches its porosity
-  // (solid volume over plan area and solid fraction) within one largest diameter.
+  // A poured bed of frictional spheres: not denser than random close packing (0.36); in bulk
+  // it would sit near random loose packing (about 0.44 for friction 0.5-0.7), and the looser
+  // layers along the smooth walls of a box only 7 diameters wide raise that, but not to 0.50.
+  // The bed height matches its porosity (solid volume over plan area and solid fraction)
+  // within one largest diameter (the surface is the highest sphere top).
   const double n = seen[1].bed_porosity;
   EXPECT_GT(n, 0.36);
   EXPECT_LT(n, 0.50);
