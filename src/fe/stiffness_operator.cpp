@@ -1,5 +1,6 @@
 #include "fedem/fe/stiffness_operator.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -10,27 +11,59 @@ namespace fedem::fe {
 
 namespace {
 
-using Triplet = Eigen::Triplet<double, int>;
-
 // Below these sizes a loop runs on one thread: a parallel region costs a few microseconds, more
 // than a small mesh's product. Results do not depend on it (each item writes its own slot).
 constexpr std::ptrdiff_t kParallelElements = 256;
 constexpr std::ptrdiff_t kParallelRows = 4096;
 
-void add_element_triplets(const Hex8& conn, const Hex8Matrix& ke, std::vector<Triplet>& t) {
-  for (int a = 0; a < 8; ++a)
+/// CSR assembly of Σ_e K_e over the node-node adjacency of the mesh: row 3n + i holds the
+/// columns 3m + j of every node m sharing an element with n, in ascending order; element
+/// contributions are added in element order (deterministic). `ke(e)` returns element e's matrix.
+template <class ElementMatrix>
+SparseMatrix assemble(const std::vector<Hex8>& conn, Index nodes, ElementMatrix ke) {
+  std::vector<std::vector<Index>> adjacent(static_cast<std::size_t>(nodes));
+  for (const Hex8& c : conn)
+    for (Index a : c)
+      for (Index b : c) adjacent[static_cast<std::size_t>(a)].push_back(b);
+  for (auto& list : adjacent) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  const Index rows = 3 * nodes;
+  std::vector<int> outer(static_cast<std::size_t>(rows) + 1, 0);
+  for (Index n = 0; n < nodes; ++n)
     for (int i = 0; i < 3; ++i)
-      for (int b = 0; b < 8; ++b)
-        for (int j = 0; j < 3; ++j)
-          t.emplace_back(3 * conn[static_cast<std::size_t>(a)] + i, 3 * conn[static_cast<std::size_t>(b)] + j,
-                         ke(3 * a + i, 3 * b + j));
-}
-
-SparseMatrix from_triplets(Index dofs, const std::vector<Triplet>& t) {
-  SparseMatrix k(dofs, dofs);
-  k.setFromTriplets(t.begin(), t.end());
-  k.makeCompressed();
-  return k;
+      outer[static_cast<std::size_t>(3 * n + i) + 1] =
+          outer[static_cast<std::size_t>(3 * n + i)] +
+          3 * static_cast<int>(adjacent[static_cast<std::size_t>(n)].size());
+  std::vector<int> inner(static_cast<std::size_t>(outer.back()));
+  for (Index n = 0; n < nodes; ++n) {
+    const auto& list = adjacent[static_cast<std::size_t>(n)];
+    for (int i = 0; i < 3; ++i) {
+      int k = outer[static_cast<std::size_t>(3 * n + i)];
+      for (Index m : list)
+        for (int j = 0; j < 3; ++j) inner[static_cast<std::size_t>(k++)] = 3 * m + j;
+    }
+  }
+  std::vector<double> values(inner.size(), 0.0);
+  for (std::size_t e = 0; e < conn.size(); ++e) {
+    const Hex8Matrix& k = ke(e);
+    const Hex8& c = conn[e];
+    for (int a = 0; a < 8; ++a) {
+      const auto& list = adjacent[static_cast<std::size_t>(c[static_cast<std::size_t>(a)])];
+      for (int b = 0; b < 8; ++b) {
+        const auto slot =
+            static_cast<int>(std::lower_bound(list.begin(), list.end(), c[static_cast<std::size_t>(b)]) - list.begin());
+        for (int i = 0; i < 3; ++i) {
+          double* row =
+              values.data() + outer[static_cast<std::size_t>(3 * c[static_cast<std::size_t>(a)] + i)] + 3 * slot;
+          for (int j = 0; j < 3; ++j) row[j] += k(3 * a + i, 3 * b + j);
+        }
+      }
+    }
+  }
+  return SparseMatrix(Eigen::Map<const SparseMatrix>(rows, rows, static_cast<Index>(values.size()), outer.data(),
+                                                     inner.data(), values.data()));
 }
 
 /// Shape key of an element: node coordinates relative to node 0 in units of 1e-10 × its size.
@@ -58,12 +91,11 @@ Hex8Coordinates element_coordinates(const Mesh& mesh, Index e) {
 }
 
 SparseMatrix assemble_stiffness(const Mesh& mesh, const ElasticMaterial& material, Hex8Formulation formulation) {
-  std::vector<Triplet> t;
-  t.reserve(static_cast<std::size_t>(mesh.element_count()) * 576);
-  for (Index e = 0; e < mesh.element_count(); ++e)
-    add_element_triplets(mesh.elements[static_cast<std::size_t>(e)],
-                         hex8_stiffness(element_coordinates(mesh, e), material.elasticity_matrix(), formulation), t);
-  return from_triplets(3 * mesh.node_count(), t);
+  Hex8Matrix k;
+  return assemble(mesh.elements, mesh.node_count(), [&](std::size_t e) -> const Hex8Matrix& {
+    k = hex8_stiffness(element_coordinates(mesh, static_cast<Index>(e)), material.elasticity_matrix(), formulation);
+    return k;
+  });
 }
 
 StiffnessOperator::StiffnessOperator(const Mesh& mesh, const ElasticMaterial& material, Hex8Formulation formulation,
@@ -88,11 +120,9 @@ StiffnessOperator::StiffnessOperator(const Mesh& mesh, const ElasticMaterial& ma
     }
   }
 
-  std::vector<Triplet> t;
-  t.reserve(ne * 576);
-  for (std::size_t e = 0; e < ne; ++e)
-    add_element_triplets(connectivity_[e], element_matrices_[static_cast<std::size_t>(matrix_of_element_[e])], t);
-  matrix_ = from_triplets(dof_count(), t);
+  matrix_ = assemble(connectivity_, node_count_, [&](std::size_t e) -> const Hex8Matrix& {
+    return element_matrices_[static_cast<std::size_t>(matrix_of_element_[e])];
+  });
 
   // Node → (element, local node) incidence in ascending element order (fixed summation order).
   incidence_start_.assign(static_cast<std::size_t>(node_count_) + 1, 0);

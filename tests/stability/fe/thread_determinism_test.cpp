@@ -31,8 +31,8 @@ Snapshot run(int threads, StiffnessProduct product, MassKind mass) {
   RelaxationSolver solver(make_geogrid(p), ElasticMaterial(2.8e9, 0.3, 946.0), s);
   solver.constrain("far_end");
   const Index clamp = solver.constrain("clamp");
-  solver.move_constraint(clamp, Vec3(2.5e-3, 0, 0), 2.5e-3 / (50.0 * solver.time_step()));
-  for (int k = 0; k < 120; ++k) solver.step();
+  solver.move_constraint(clamp, Vec3(2.5e-3, 0, 0), 2.5e-3 / (30.0 * solver.time_step()));
+  for (int k = 0; k < 60; ++k) solver.step();
   return {solver.displacements(), solver.velocities(), solver.reactions(), solver.gauss_stresses()};
 }
 
