@@ -10,6 +10,7 @@
 #include <random>
 
 #include "fedem/core/parallel.hpp"
+#include "fedem/de/size_distribution.hpp"
 #include "fedem/de/solver.hpp"
 #include "fedem/io/sample_text.hpp"
 
@@ -20,17 +21,6 @@ using namespace fedem::de;
 namespace {
 
 constexpr double kLx = 0.30, kLy = 0.15;  // box plan [m]
-
-/// Diameter from N(5.1 mm, 1.0 mm) truncated to [3.1, 7.1] mm, by Box-Muller and rejection
-/// (explicit transform: the same numbers from every standard library).
-double sample_diameter(std::mt19937_64& rng) {
-  auto u01 = [&] { return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53; };
-  for (;;) {
-    const double z = std::sqrt(-2.0 * std::log(u01())) * std::cos(2.0 * M_PI * u01());
-    const double d = 5.1e-3 + 1.0e-3 * z;
-    if (d >= 3.1e-3 && d <= 7.1e-3) return d;
-  }
-}
 
 void add_box(Solver& s, int wall_material) {
   auto wall = [&](const char* name, Vec3 p, Vec3 n) {
@@ -89,6 +79,8 @@ int main(int argc, char** argv) {
     for (const auto& rec : fedem::io::read_sample_text(packing)) s.particles().add(rec.position, rec.radius, sand, s.materials());
   } else {
     // Loose simple-cubic lattice of spacing d_max with a small seeded jitter.
+    // Diameters: N(5.1 mm, 1.0 mm) truncated to [3.1, 7.1] mm (15× D50 of Silica Sand No. 5).
+    const auto sizes = SizeDistribution::truncated_normal(5.1e-3, 1.0e-3, 3.1e-3, 7.1e-3);
     std::mt19937_64 rng(20261213);
     const double h = 7.2e-3;
     const int nx = static_cast<int>(kLx / h), ny = static_cast<int>(kLy / h);
@@ -98,7 +90,7 @@ int main(int argc, char** argv) {
       const double jitter = 0.02 * h * (static_cast<double>(rng() % 1000) / 1000.0 - 0.5);
       const Vec3 x((static_cast<double>(in % nx) + 0.5) * h + jitter, (static_cast<double>(in / nx) + 0.5) * h - jitter,
                    (static_cast<double>(layer) + 0.5) * h);
-      s.particles().add(x, 0.5 * sample_diameter(rng), sand, s.materials());
+      s.particles().add(x, 0.5 * sizes.sample(rng), sand, s.materials());
     }
   }
   s.sort_particles_spatially();
