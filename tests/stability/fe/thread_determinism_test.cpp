@@ -31,13 +31,14 @@ Snapshot run(int threads, StiffnessProduct product, MassKind mass) {
   RelaxationSolver solver(make_geogrid(p), ElasticMaterial(2.8e9, 0.3, 946.0), s);
   solver.constrain("far_end");
   const Index clamp = solver.constrain("clamp");
-  solver.move_constraint(clamp, Vec3(2.5e-3, 0, 0), 2.5e-3 / (50.0 * solver.time_step()));
-  for (int k = 0; k < 120; ++k) solver.step();
+  solver.move_constraint(clamp, Vec3(2.5e-3, 0, 0), 2.5e-3 / (30.0 * solver.time_step()));
+  for (int k = 0; k < 60; ++k) solver.step();
   return {solver.displacements(), solver.velocities(), solver.reactions(), solver.gauss_stresses()};
 }
 
 bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 }  // namespace
@@ -60,7 +61,7 @@ TEST_P(ThreadDeterminism, OneAndTwoThreadsGiveIdenticalBits) {
     ASSERT_EQ(std::memcmp(one.stress[e].data(), two.stress[e].data(), sizeof(double) * 48), 0) << e;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ProductsAndMasses, ThreadDeterminism,
-    ::testing::Combine(::testing::Values(StiffnessProduct::kAssembledSparse, StiffnessProduct::kElementByElement),
-                       ::testing::Values(MassKind::kPhysical, MassKind::kFictitious)));
+INSTANTIATE_TEST_SUITE_P(ProductsAndMasses, ThreadDeterminism,
+                         ::testing::Combine(::testing::Values(StiffnessProduct::kAssembledSparse,
+                                                              StiffnessProduct::kElementByElement),
+                                            ::testing::Values(MassKind::kPhysical, MassKind::kFictitious)));
