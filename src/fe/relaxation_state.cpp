@@ -3,6 +3,10 @@
 #include "fedem/core/error.hpp"
 
 namespace fedem::fe {
+namespace {
+/// Doubles per constraint group in RelaxationState::group_motion.
+constexpr std::size_t kGroupMotionSize = 12;
+}  // namespace
 
 RelaxationState RelaxationSolver::save_state() const {
   RelaxationState s;
@@ -16,8 +20,8 @@ RelaxationState RelaxationSolver::save_state() const {
   s.node_stiffness = node_stiffness_;
   s.base = base_;
   for (const ConstraintGroup& g : groups_) {
-    s.group_motion.insert(s.group_motion.end(), {g.offset.x(), g.offset.y(), g.offset.z(), g.direction.x(),
-                                                 g.direction.y(), g.direction.z(), g.remaining, g.speed});
+    for (const Vec3* v : {&g.offset, &g.start, &g.increment}) s.group_motion.insert(s.group_motion.end(), v->data(), v->data() + 3);
+    s.group_motion.insert(s.group_motion.end(), {g.length, g.remaining, g.speed});
   }
   s.settled = evaluated_state_settled_;
   s.damping = damping_;
@@ -29,7 +33,7 @@ RelaxationState RelaxationSolver::save_state() const {
 
 void RelaxationSolver::restore_state(const RelaxationState& s) {
   const Eigen::Index n = u_.size();
-  if (s.displacement.size() != n || s.velocity.size() != n || s.group_motion.size() != 8 * groups_.size())
+  if (s.displacement.size() != n || s.velocity.size() != n || s.group_motion.size() != kGroupMotionSize * groups_.size())
     throw InputError("relaxation solver: the saved state does not match this model (dofs or constraint groups)");
   u_ = s.displacement;
   v_ = s.velocity;
@@ -41,11 +45,14 @@ void RelaxationSolver::restore_state(const RelaxationState& s) {
   node_stiffness_ = s.node_stiffness;
   base_ = s.base;
   for (std::size_t k = 0; k < groups_.size(); ++k) {
-    const double* m = s.group_motion.data() + 8 * k;
-    groups_[k].offset = Vec3(m[0], m[1], m[2]);
-    groups_[k].direction = Vec3(m[3], m[4], m[5]);
-    groups_[k].remaining = m[6];
-    groups_[k].speed = m[7];
+    const double* m = s.group_motion.data() + kGroupMotionSize * k;
+    ConstraintGroup& g = groups_[k];
+    g.offset = Vec3(m[0], m[1], m[2]);
+    g.start = Vec3(m[3], m[4], m[5]);
+    g.increment = Vec3(m[6], m[7], m[8]);
+    g.length = m[9];
+    g.remaining = m[10];
+    g.speed = m[11];
   }
   evaluated_state_settled_ = s.settled;
   damping_ = s.damping;

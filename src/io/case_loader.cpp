@@ -14,6 +14,9 @@
 #include "fedem/core/error.hpp"
 #include "fedem/fe/gmsh_reader.hpp"
 #include "fedem/io/case_schema.hpp"
+#include "detail/hdf5_util.hpp"
+#include "fedem/de/material.hpp"
+#include "fedem/io/sample_hdf5.hpp"
 #include "fedem/io/sample_text.hpp"
 #include "fedem/scene/sample_generator.hpp"
 
@@ -295,6 +298,15 @@ long count_text_lines(const std::string& file, const YAML::Node& node, const std
   return n;
 }
 
+long count_hdf5_particles(const std::string& file, const YAML::Node& node, const std::string& path, const Reporter& rep) {
+  if (!std::filesystem::exists(file)) rep.fail(node, path, "cannot open sample file '" + file + "'");
+  detail::H5Handle f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid() || !detail::exists(f.get(), "/particles/radius"))
+    rep.fail(node, path, "'" + file + "' is not an HDF5 sample (no /particles/radius)");
+  detail::H5Handle d(H5Dopen2(f.get(), "/particles/radius", H5P_DEFAULT));
+  return static_cast<long>(detail::size_of(d.get()));
+}
+
 void read_reference(scene::ReferenceSpec& r, const YAML::Node& node, const std::string& path, const Reporter& rep) {
   std::ifstream in(r.file);
   if (!in) rep.fail(node, path, "cannot open reference curve '" + r.file + "'");
@@ -370,7 +382,8 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
         spec.source = scene::SampleSource::kText;
         spec.particle_count_hint = count_text_lines(spec.file, s["file"], "sample.file", rep);
       } else {
-        rep.fail(s["source"], "sample.source", "HDF5 samples are not supported by this build yet (use text)");
+        spec.source = scene::SampleSource::kHdf5;
+        spec.particle_count_hint = count_hdf5_particles(spec.file, s["file"], "sample.file", rep);
       }
     }
     c.sample = spec;
@@ -629,7 +642,17 @@ CaseDescription load_case(const std::string& path, const std::vector<std::string
 }
 
 void read_sample_data(CaseDescription& c) {
-  if (!c.sample || c.sample->source != scene::SampleSource::kText) return;
+  if (!c.sample || c.sample->source == scene::SampleSource::kGenerate) return;
+  if (c.sample->source == scene::SampleSource::kHdf5) {
+    // The scene has one particle material (id 0): the sample's spheres must all use it.
+    de::MaterialTable materials;
+    materials.add(*c.materials.particle);
+    const de::ParticleSet p = read_sample_hdf5(c.sample->file, materials);
+    if (p.empty()) throw InputError(c.sample->file + ": the sample has no spheres");
+    c.sample->positions = p.position;
+    c.sample->radii = p.radius;
+    return;
+  }
   const std::vector<SphereRecord> spheres = read_sample_text(c.sample->file);
   if (spheres.empty()) throw InputError(c.sample->file + ": the sample has no spheres");
   c.sample->positions.clear();

@@ -95,7 +95,9 @@ std::vector<KeySpec> build_schema() {
   s.push_back(section("sample", O, "the particles; absent = no DE domain"));
   s.push_back(choice("sample.source", R, "", "generate|text|hdf5",
                      "generate (sample.generate), a text file of `x y z r` lines, or an HDF5 sample file"));
-  s.push_back(text("sample.file", O, "", "sample file (text or hdf5), relative to the case file"));
+  s.push_back(text("sample.file", O, "",
+                   "sample file, relative to the case file: text `x y z r` lines, or an HDF5 sample "
+                   "(fedem/io/sample_hdf5.hpp) whose positions and radii are used; every sphere gets materials.particle"));
   s.push_back(section("sample.generate", O, "sample generation (source: generate)"));
   s.push_back(vec3("sample.generate.box_min", R, "", "m", "lower corner of the region filled"));
   s.push_back(vec3("sample.generate.box_max", R, "", "m", "upper corner of the region filled"));

@@ -156,6 +156,19 @@ TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
   EXPECT_EQ(std::system(cmd.c_str()), 0) << read_file(dir.file("py.log"));
   EXPECT_NE(read_file(dir.file("py.log")).find("stages 2 snapshots 2 particles 64"), std::string::npos)
       << read_file(dir.file("py.log"));
+
+  // The plotting script draws the recorded curves from the same file.
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no matplotlib for /usr/bin/python3";
+  }
+  const std::string plot = "/usr/bin/python3 '" + std::string(FEDEM_SOURCE_DIR) + "/tools/plot_results.py' '" +
+                           dir.file("out.h5") + "' -o '" + dir.file("plots") + "' --y wall_z_max_stress unbalanced_force > '" +
+                           dir.file("plot.log") + "' 2>&1";
+  EXPECT_EQ(std::system(plot.c_str()), 0) << read_file(dir.file("plot.log"));
+  for (const char* png : {"plots/wall_z_max_stress_vs_time.png", "plots/unbalanced_force_vs_time.png"}) {
+    ASSERT_TRUE(std::filesystem::exists(dir.file(png))) << png;
+    EXPECT_EQ(read_file(dir.file(png)).substr(1, 3), "PNG") << png;
+  }
 }
 
 }  // namespace
