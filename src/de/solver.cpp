@@ -124,6 +124,14 @@ void Solver::update_time_step() {
   dt_report_.step = dt_;
 }
 
+void Solver::set_time_step(double dt) {
+  if (!(std::isfinite(dt) && dt > 0.0)) throw InputError("set_time_step: the step must be finite and > 0 s");
+  settings_.time_step = dt;
+  dt_ = dt;
+  dt_report_.step = dt;
+  dt_report_.automatic = false;
+}
+
 void Solver::begin_step() {
   FEDEM_VERIFY(initialized_, "Solver::initialize() must be called before stepping");
   if (!needs_rebuild_) {

@@ -60,6 +60,10 @@ class Solver {
   void sort_particles_spatially();
   /// Radii or positions were changed by hand: rebuild lists and Δt at the next step.
   void invalidate_neighbors() { needs_rebuild_ = true; }
+  /// Fix Δt [s] from the next step on (settings().time_step = dt; the bound is still measured
+  /// at each rebuild). Code that adds its own contacts (the FE interface) and so knows a
+  /// tighter bound than the solver sets the step through this.
+  void set_time_step(double dt);
 
   // ---- Stepping -----------------------------------------------------------------------------
   void step();
