@@ -101,7 +101,7 @@ void CoupledSolver::update_broad_phase() {
     const auto n = static_cast<std::ptrdiff_t>(p.size());
     double max_travel2 = 0.0;
     const double skin2 = skin_ * skin_;
-#pragma omp parallel for schedule(static) reduction(max : max_travel2)
+#pragma omp parallel for schedule(static) reduction(max : max_travel2) if (n > 4096)
     for (std::ptrdiff_t i = 0; i < n; ++i)
       max_travel2 = std::max(max_travel2, (p.position[static_cast<std::size_t>(i)] -
                                            position_at_search_[static_cast<std::size_t>(i)]).squaredNorm());
@@ -263,7 +263,9 @@ double CoupledSolver::unbalanced_force_ratio() const {
   contact += deterministic_sum<Acc>(static_cast<std::ptrdiff_t>(records.size()), Acc{}, [&](std::ptrdiff_t c) {
     return Acc{records[static_cast<std::size_t>(c)].force.norm(), 1};
   });
-  if (contact.count == 0 || body.count == 0 || contact.sum == 0.0) return 0.0;
+  if (body.count == 0 || body.sum == 0.0) return 0.0;
+  // Free particles with a resultant but nothing touching (falling): not in equilibrium.
+  if (contact.count == 0 || contact.sum == 0.0) return std::numeric_limits<double>::infinity();
   return (body.sum / static_cast<double>(body.count)) / (contact.sum / static_cast<double>(contact.count));
 }
 

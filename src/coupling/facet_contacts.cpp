@@ -68,7 +68,8 @@ void FacetContactList::evaluate_impl(const FacetSet& facets, const std::vector<V
     s.max_lambda = 0.0;
   }
 
-#pragma omp parallel num_threads(threads)
+  // A few spheres are not worth a parallel region (the team's start-up costs more than them).
+#pragma omp parallel num_threads(threads) if (n_active > 64)
   {
 #ifdef _OPENMP
     const int tid = omp_get_thread_num();

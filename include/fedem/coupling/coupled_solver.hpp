@@ -110,7 +110,8 @@ class CoupledSolver {
   [[nodiscard]] const Eigen::VectorXd& interface_force() const { return interface_force_; }
 
   /// DE unbalanced-force ratio with facet contacts counted: mean |F + m g| over free particles
-  /// over the mean |F| of touching pair, wall and facet contacts (0 when nothing touches).
+  /// over the mean |F| of touching pair, wall and facet contacts; 0 when no free particle has a
+  /// resultant, infinite when free particles have one but nothing touches (still falling).
   [[nodiscard]] double unbalanced_force_ratio() const;
   [[nodiscard]] CoupledConvergence convergence(double de_tolerance, double fe_tolerance) const;
   /// Eq. 13 split of the current facet contacts along `pull_direction`.

@@ -1,0 +1,3 @@
+add_executable(fedem-bench-coupled bench_coupled.cpp)
+target_link_libraries(fedem-bench-coupled PRIVATE fedem::fedem Boost::program_options)
+fedem_set_warnings(fedem-bench-coupled)
