@@ -68,11 +68,12 @@ void CoupledSolver::initialize() {
     r_max = std::max(r_max, p.radius[k]);
     if (p.flags[k] & de::kFixed) continue;
     const de::ContactParameters cp = facet_contact_parameters(
-        de_.materials()[p.material[k]].young_modulus, interface_.young_modulus, p.radius[k],
-        interface_.stiffness_ratio, interface_.friction, interface_.rolling_stiffness, interface_.rolling_limit);
+        de_.materials()[p.material[k]].young_modulus, interface_.young_modulus, p.radius[k], interface_.stiffness_ratio,
+        interface_.friction, interface_.rolling_stiffness, interface_.rolling_limit);
     const double inv_m = 1.0 / p.mass[k], inv_i = 1.0 / p.inertia[k];
-    lambda_potential_ = std::max(lambda_potential_, std::max(cp.kn * inv_m, cp.kt * (inv_m + p.radius[k] * p.radius[k] * inv_i)) +
-                                                        cp.kr * inv_i);
+    lambda_potential_ =
+        std::max(lambda_potential_,
+                 std::max(cp.kn * inv_m, cp.kt * (inv_m + p.radius[k] * p.radius[k] * inv_i)) + cp.kr * inv_i);
   }
   skin_ = settings_.skin > 0.0 ? settings_.skin : de_.skin();
   if (!(skin_ > 0.0)) skin_ = 1e-3;  // no particles: any positive skin (nothing is searched)
@@ -103,8 +104,9 @@ void CoupledSolver::update_broad_phase() {
     const double skin2 = skin_ * skin_;
 #pragma omp parallel for schedule(static) reduction(max : max_travel2) if (n > 4096)
     for (std::ptrdiff_t i = 0; i < n; ++i)
-      max_travel2 = std::max(max_travel2, (p.position[static_cast<std::size_t>(i)] -
-                                           position_at_search_[static_cast<std::size_t>(i)]).squaredNorm());
+      max_travel2 = std::max(
+          max_travel2,
+          (p.position[static_cast<std::size_t>(i)] - position_at_search_[static_cast<std::size_t>(i)]).squaredNorm());
     search = max_travel2 > skin2;
   }
   if (!search) return;
@@ -138,7 +140,8 @@ void CoupledSolver::choose_steps() {
   contact_node_stiffness(facets_, contacts_.records(), node_stiffness_);
   fe_->clear_node_stiffness();
   for (Index i = 0; i < fe_->node_count(); ++i)
-    if (node_stiffness_[static_cast<std::size_t>(i)] > 0.0) fe_->add_node_stiffness(i, node_stiffness_[static_cast<std::size_t>(i)]);
+    if (node_stiffness_[static_cast<std::size_t>(i)] > 0.0)
+      fe_->add_node_stiffness(i, node_stiffness_[static_cast<std::size_t>(i)]);
   if (fe_->settings().mass == fe::MassKind::kPhysical) {
     fe_->set_time_step(0.0);  // let the report give the bound with the current node stiffness
     const double limit = settings_.fe_time_step_safety * fe_->time_step_report().bound;
@@ -207,7 +210,8 @@ void CoupledSolver::step() {
   contact_node_stiffness(facets_, contacts_.records(), node_stiffness_);
   fe_->clear_node_stiffness();
   for (Index i = 0; i < fe_->node_count(); ++i)
-    if (node_stiffness_[static_cast<std::size_t>(i)] > 0.0) fe_->add_node_stiffness(i, node_stiffness_[static_cast<std::size_t>(i)]);
+    if (node_stiffness_[static_cast<std::size_t>(i)] > 0.0)
+      fe_->add_node_stiffness(i, node_stiffness_[static_cast<std::size_t>(i)]);
   impulse_.average(interface_force_);
   fe_->external_forces() = interface_force_;
   const auto t1 = Clock::now();

@@ -45,7 +45,8 @@ void FacetContactList::evaluate(const FacetSet& facets, const std::vector<Vec3>&
                                 std::span<const Index> candidate_facet, const de::MaterialTable& materials,
                                 const InterfaceMaterial& interface, bool rolling, de::ParticleSet& particles,
                                 double dt) {
-  FEDEM_VERIFY(offset_.size() == active.size() + 1, "FacetContactList::evaluate: call remap with the active list first");
+  FEDEM_VERIFY(offset_.size() == active.size() + 1,
+               "FacetContactList::evaluate: call remap with the active list first");
   if (rolling)
     evaluate_impl<de::Rolling::kOn>(facets, node_velocity, active, candidate_offset, candidate_facet, materials,
                                     interface, particles, dt);
@@ -87,12 +88,25 @@ void FacetContactList::evaluate_impl(const FacetSet& facets, const std::vector<V
       const auto old_begin = static_cast<std::size_t>(offset_[static_cast<std::size_t>(a)]);
       const auto old_end = static_cast<std::size_t>(offset_[static_cast<std::size_t>(a) + 1]);
       s.sides.clear();
-      for (std::size_t k = old_begin; k < old_end; ++k) s.sides.push_back({records_[k].patch, records_[k].history.normal});
+      for (std::size_t k = old_begin; k < old_end; ++k)
+        s.sides.push_back({records_[k].patch, records_[k].history.normal});
       const auto c0 = static_cast<std::size_t>(candidate_offset[static_cast<std::size_t>(a)]);
       const auto c1 = static_cast<std::size_t>(candidate_offset[static_cast<std::size_t>(a) + 1]);
       const Vec3& x = particles.position[i];
       const double r = particles.radius[i];
-      s.narrow.find(facets, x, r, candidate_facet.subspan(c0, c1 - c0), s.sides, s.found);
+      std::span<const Index> candidates = candidate_facet.subspan(c0, c1 - c0);
+      if (s.sides.empty()) {
+        // No contact at the previous step: only facets whose current box is within r of the
+        // centre can make a new one (a new contact needs d < r), so skip the rest cheaply.
+        s.near.clear();
+        for (Index f : candidates) {
+          const Vec3 gap = (facets.box_min(f) - x).cwiseMax(x - facets.box_max(f)).cwiseMax(0.0);
+          if (gap.squaredNorm() < r * r) s.near.push_back(f);
+        }
+        if (s.near.empty()) continue;
+        candidates = s.near;
+      }
+      s.narrow.find(facets, x, r, candidates, s.sides, s.found);
       if (s.found.empty()) continue;
 
       const de::Material& mat = materials[particles.material[i]];
@@ -101,8 +115,7 @@ void FacetContactList::evaluate_impl(const FacetSet& facets, const std::vector<V
                                    interface.friction, interface.rolling_stiffness, interface.rolling_limit);
       const double inv_m = 1.0 / particles.mass[i];
       const double inv_inertia = 1.0 / particles.inertia[i];
-      const double lambda_one =
-          std::max(cp.kn * inv_m, cp.kt * (inv_m + r * r * inv_inertia)) + cp.kr * inv_inertia;
+      const double lambda_one = std::max(cp.kn * inv_m, cp.kt * (inv_m + r * r * inv_inertia)) + cp.kr * inv_inertia;
       Vec3 f_sum = Vec3::Zero(), t_sum = Vec3::Zero();
       for (const FacetContact& c : s.found) {
         FacetContactRecord rec;
@@ -121,13 +134,12 @@ void FacetContactList::evaluate_impl(const FacetSet& facets, const std::vector<V
           for (std::size_t k = old_begin; k < old_end; ++k)
             if (records_[k].patch == c.inherits_from) rec.history = records_[k].history;
         const fe::QuadFace& qn = facets.quad_nodes(c.quad);
-        const QuadCorners corner_v{node_velocity[static_cast<std::size_t>(qn[0])],
-                                   node_velocity[static_cast<std::size_t>(qn[1])],
-                                   node_velocity[static_cast<std::size_t>(qn[2])],
-                                   node_velocity[static_cast<std::size_t>(qn[3])]};
+        const QuadCorners corner_v{
+            node_velocity[static_cast<std::size_t>(qn[0])], node_velocity[static_cast<std::size_t>(qn[1])],
+            node_velocity[static_cast<std::size_t>(qn[2])], node_velocity[static_cast<std::size_t>(qn[3])]};
         const Vec3 v_facet = quad_velocity(corner_v, c.xi, c.eta);  // Eq. 12 interpolation
-        const de::ContactGeometry g = facet_contact_kinematics(c, x, r, particles.velocity[i],
-                                                               particles.angular_velocity[i], v_facet);
+        const de::ContactGeometry g =
+            facet_contact_kinematics(c, x, r, particles.velocity[i], particles.angular_velocity[i], v_facet);
         const de::ContactResponse out = de::contact_law<R>(g, cp, rec.history, dt);
         rec.force = out.force;
         rec.normal_force = out.normal_force;

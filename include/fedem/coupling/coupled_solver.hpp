@@ -96,7 +96,7 @@ class CoupledSolver {
   [[nodiscard]] bool has_fe() const { return fe_ != nullptr && !facets_.empty(); }
   [[nodiscard]] const FacetSet& facets() const { return facets_; }
   [[nodiscard]] const FacetContactList& facet_contacts() const { return contacts_; }
-  [[nodiscard]] int substeps() const { return n_; }           ///< n of the last FE step
+  [[nodiscard]] int substeps() const { return n_; }  ///< n of the last FE step
   [[nodiscard]] double de_time_step() const { return de_.time_step(); }
   [[nodiscard]] double fe_time_step() const { return fe_ ? fe_->time_step() : 0.0; }
   /// Broad-phase candidate searches and narrow-phase passes run so far (0 without a mesh).

@@ -41,34 +41,34 @@ namespace fedem::coupling {
 
 /// Interface material of the sphere-facet contacts (the "interface elements" of Tables 1, 2).
 struct InterfaceMaterial {
-  double young_modulus = 1e8;     ///< E of the facet side in Eq. 5 [Pa]
-  double stiffness_ratio = 0.1;   ///< α = K_T/K_N, Eq. 6 [-]
-  double friction = 0.95;         ///< tan φ of the sphere-facet pair, Eq. 7 [-]
-  double rolling_stiffness = 0.0; ///< β_r, Eq. 10 [-]; 0: no rolling branch
-  double rolling_limit = 0.0;     ///< η_r, Eq. 9 [-]
+  double young_modulus = 1e8;      ///< E of the facet side in Eq. 5 [Pa]
+  double stiffness_ratio = 0.1;    ///< α = K_T/K_N, Eq. 6 [-]
+  double friction = 0.95;          ///< tan φ of the sphere-facet pair, Eq. 7 [-]
+  double rolling_stiffness = 0.0;  ///< β_r, Eq. 10 [-]; 0: no rolling branch
+  double rolling_limit = 0.0;      ///< η_r, Eq. 9 [-]
   /// Throws InputError naming the parameter when a value is out of range.
   void validate() const;
 };
 
 /// One sphere-patch contact of the current step (global frame).
 struct FacetContactRecord {
-  Index sphere = -1;            ///< particle index
-  Index patch = -1;             ///< FacetSet patch
-  Index quad = -1;              ///< FacetSet quad holding the contact point (Eq. 12)
-  double xi = 0.0, eta = 0.0;   ///< natural coordinates of the contact point on the quad
-  Vec3 normal = Vec3::Zero();   ///< unit, from the facet to the sphere
-  double overlap = 0.0;         ///< Δ_N [m]
-  Vec3 point = Vec3::Zero();    ///< contact point p on the facet [m]
-  Vec3 force = Vec3::Zero();    ///< F_N + F_T on the sphere [N]; the facet gets −force
-  double normal_force = 0.0;    ///< |F_N| [N]
-  double kn = 0.0, kt = 0.0;    ///< K_N, K_T of the contact [N/m]
-  de::ContactHistory history;   ///< shear force, rolling angle, normal after this step
+  Index sphere = -1;           ///< particle index
+  Index patch = -1;            ///< FacetSet patch
+  Index quad = -1;             ///< FacetSet quad holding the contact point (Eq. 12)
+  double xi = 0.0, eta = 0.0;  ///< natural coordinates of the contact point on the quad
+  Vec3 normal = Vec3::Zero();  ///< unit, from the facet to the sphere
+  double overlap = 0.0;        ///< Δ_N [m]
+  Vec3 point = Vec3::Zero();   ///< contact point p on the facet [m]
+  Vec3 force = Vec3::Zero();   ///< F_N + F_T on the sphere [N]; the facet gets −force
+  double normal_force = 0.0;   ///< |F_N| [N]
+  double kn = 0.0, kt = 0.0;   ///< K_N, K_T of the contact [N/m]
+  de::ContactHistory history;  ///< shear force, rolling angle, normal after this step
 };
 
 /// Counts of the last evaluation.
 struct FacetContactStatistics {
-  Index contacts = 0;             ///< touching sphere-patch contacts
-  double max_overlap_ratio = 0.0; ///< max Δ_N / r
+  Index contacts = 0;              ///< touching sphere-patch contacts
+  double max_overlap_ratio = 0.0;  ///< max Δ_N / r
   /// max over spheres of Σ_c [max(K_N/m, K_T (1/m + r²/I)) + K_r/I] [1/s²]: the facet
   /// contacts' share of the DE stability bound (each counted like a wall contact).
   double max_lambda = 0.0;
@@ -99,13 +99,14 @@ class FacetContactList {
   template <de::Rolling R>
   void evaluate_impl(const FacetSet& facets, const std::vector<Vec3>& node_velocity, std::span<const Index> active,
                      std::span<const Index> candidate_offset, std::span<const Index> candidate_facet,
-                     const de::MaterialTable& materials, const InterfaceMaterial& interface,
-                     de::ParticleSet& particles, double dt);
+                     const de::MaterialTable& materials, const InterfaceMaterial& interface, de::ParticleSet& particles,
+                     double dt);
 
   struct ThreadScratch {
     SphereFacetNarrowPhase narrow;
     std::vector<FacetContact> found;
     std::vector<PatchSide> sides;
+    std::vector<Index> near;  // candidates whose box is within r of a sphere without contacts
     std::vector<FacetContactRecord> out;
     double max_ratio = 0.0;
     double max_lambda = 0.0;

@@ -71,11 +71,13 @@ class InterfaceImpulse {
   }
   /// Averaged nodal force J / Σ dt [N] into `out` (resized); zero before any step.
   void average(Eigen::VectorXd& out) const {
-    if (duration_ > 0.0) out = impulse_ / duration_;
-    else out = Eigen::VectorXd::Zero(impulse_.size());
+    if (duration_ > 0.0)
+      out = impulse_ / duration_;
+    else
+      out = Eigen::VectorXd::Zero(impulse_.size());
   }
   [[nodiscard]] const Eigen::VectorXd& impulse() const { return impulse_; }  ///< [N s]
-  [[nodiscard]] double duration() const { return duration_; }              ///< Σ dt [s]
+  [[nodiscard]] double duration() const { return duration_; }                ///< Σ dt [s]
 
  private:
   Eigen::VectorXd impulse_;

@@ -29,9 +29,9 @@ struct MemberForce {
 };
 
 struct ResistanceSplit {
-  double friction = 0.0;  ///< F_f [N], along d
-  double bearing = 0.0;   ///< F_bt [N], along d
-  Vec3 total = Vec3::Zero();  ///< Σ −F over all contacts [N] (so total·d = F_f + F_bt)
+  double friction = 0.0;             ///< F_f [N], along d
+  double bearing = 0.0;              ///< F_bt [N], along d
+  Vec3 total = Vec3::Zero();         ///< Σ −F over all contacts [N] (so total·d = F_f + F_bt)
   std::vector<MemberForce> members;  ///< sorted by (tag, index)
 };
 

@@ -120,7 +120,8 @@ TEST_F(CoupledStability, FastSpheresDoNotTunnelThroughAThinMember) {
   const double r = 2.5e-3, gap = 0.2e-3, z0 = 1e-3 + r + gap;
   const std::vector<Vec3> aim{{0.007, 0.012, 0}, {0.005, 0.005, 0}, {0.02, 0.01, 0}, {0.02, 0.02, 0},
                               {0.04, 0.03, 0},   {0.0, 0.0, 0},     {0.03, 0.026, 0}};
-  const std::vector<Vec3> velocity{{0, 0, -5}, {0, 0, -5}, {1, 0, -4.9}, {0, 0, -5}, {0, 0, -5}, {0, 0, -5}, {-3, 2, -3.6}};
+  const std::vector<Vec3> velocity{{0, 0, -5}, {0, 0, -5}, {1, 0, -4.9}, {0, 0, -5},
+                                   {0, 0, -5}, {0, 0, -5}, {-3, 2, -3.6}};
   // One sphere per run, so the shots do not interfere.
   for (std::size_t k = 0; k < aim.size(); ++k) {
     de::Solver one(ds);

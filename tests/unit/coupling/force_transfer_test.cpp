@@ -1,5 +1,7 @@
 /// Eq. 12 transfer, impulse averaging, contact stiffness at nodes and the Eq. 13 split, on
 /// hand-made contact records (no solver).
+#include "fedem/coupling/force_transfer.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -7,7 +9,6 @@
 
 #include "fedem/core/error.hpp"
 #include "fedem/coupling/facet_set.hpp"
-#include "fedem/coupling/force_transfer.hpp"
 #include "fedem/coupling/resistance_split.hpp"
 #include "unit/coupling/box_mesh.hpp"
 
@@ -133,8 +134,8 @@ TEST(ResistanceSplit, BearingIsTheNormalForceOnTransverseFacesFacingThePull) {
   c[0].normal_force = 3.0;
   c[1].normal_force = c[2].normal_force = 2.0;
   const ResistanceSplit r = split_resistance(s, c, Vec3::UnitX());
-  EXPECT_DOUBLE_EQ(r.bearing, 3.0);           // −F_N n · x on the grid = +3
-  EXPECT_DOUBLE_EQ(r.friction, -0.4 + 0.7);   // shear on both tops (the front's shear is along z)
+  EXPECT_DOUBLE_EQ(r.bearing, 3.0);          // −F_N n · x on the grid = +3
+  EXPECT_DOUBLE_EQ(r.friction, -0.4 + 0.7);  // shear on both tops (the front's shear is along z)
   EXPECT_NEAR(r.friction + r.bearing, r.total.x(), 1e-15);
   ASSERT_EQ(r.members.size(), 2u);
   EXPECT_EQ(r.members[0].tag, fe::MemberTag::kLongitudinal);

@@ -29,8 +29,8 @@ constexpr double kR = 0.02, kDelta = 1e-4, kDt = 1e-5;
 struct PathStats {
   int steps = 0;
   int facet_changes = 0;
-  double max_force_jump = 0.0;  ///< max |F_k − F_{k−1}| / F_N
-  double max_normal_jump = 0.0; ///< max |n_k − n_{k−1}|
+  double max_force_jump = 0.0;   ///< max |F_k − F_{k−1}| / F_N
+  double max_normal_jump = 0.0;  ///< max |n_k − n_{k−1}|
 };
 
 /// Drive the sphere (kinematic) along path(s), s ∈ [0, 1], in `steps` steps.

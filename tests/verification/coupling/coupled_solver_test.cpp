@@ -10,13 +10,14 @@
 ///  - Eq. 13: a sphere in the corner between a longitudinal plate and a transverse block under a
 ///    tilted gravity: F_f + F_bt equals the clamp reaction, and the split is all bearing when the
 ///    interface is frictionless, all friction when the sphere does not touch the block.
+#include "fedem/coupling/coupled_solver.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "fedem/core/parallel.hpp"
-#include "fedem/coupling/coupled_solver.hpp"
 #include "fedem/coupling/quad_face.hpp"
 #include "fedem/fe/stiffness_operator.hpp"
 #include "verification/coupling/coupled_scene.hpp"
@@ -69,7 +70,8 @@ TEST_F(CoupledSolverTest, SphereOnAFixedBlockLoadsTheNodesWithItsWeightByTheShap
   const auto n = quad_shape_functions(xi, eta);
   for (int k = 0; k < 4; ++k) {
     const Index node = mesh.elements[0][static_cast<std::size_t>(4 + k)];
-    EXPECT_NEAR(block.reactions()(3 * node + 2), n[static_cast<std::size_t>(k)] * weight, 1e-6 * weight) << "node " << node;
+    EXPECT_NEAR(block.reactions()(3 * node + 2), n[static_cast<std::size_t>(k)] * weight, 1e-6 * weight)
+        << "node " << node;
   }
   for (Index node = 0; node < 4; ++node) EXPECT_EQ(block.reactions()(3 * node + 2), 0.0) << "bottom node " << node;
 }
@@ -188,7 +190,8 @@ TEST_F(CoupledSolverTest, PlateDeflectionMatchesADirectSolveForEverySubstepCount
     EXPECT_NEAR(fz, -p.weight, 1e-6 * p.weight) << "n = " << n << ": the loads carry the weight";
     // Direct solve with the converged interface loads (an independent linear solve).
     const auto k = fe::assemble_stiffness(p.mesh, fe::ElasticMaterial(5e7, 0.3));
-    const Eigen::VectorXd u = fe::testing::direct_solve(k, p.interface_force, p.fixed, Eigen::VectorXd::Zero(p.interface_force.size()));
+    const Eigen::VectorXd u =
+        fe::testing::direct_solve(k, p.interface_force, p.fixed, Eigen::VectorXd::Zero(p.interface_force.size()));
     const double scale = u.cwiseAbs().maxCoeff();
     ASSERT_GT(scale, 1e-7) << "the plate must deflect measurably";
     // The residual ratio 1e-8 bounds the relative error of u by about cond(K) × 1e-8.
@@ -209,7 +212,8 @@ struct CornerScene {
   fe::Mesh mesh;
   CornerScene() {
     mesh = box_mesh(10, 2, 1, Vec3::Zero(), Vec3(0.2, 0.1, 0.01), fe::MemberTag::kLongitudinal, 0);
-    append_mesh(mesh, box_mesh(1, 2, 1, Vec3(0.1, 0, 0.01), Vec3(0.02, 0.1, 0.02), fe::MemberTag::kTransverse, 0), true);
+    append_mesh(mesh, box_mesh(1, 2, 1, Vec3(0.1, 0, 0.01), Vec3(0.02, 0.1, 0.02), fe::MemberTag::kTransverse, 0),
+                true);
   }
 };
 
@@ -258,7 +262,8 @@ TEST_F(CoupledSolverTest, PulloutSplitSumsToTheClampReaction) {
   EXPECT_EQ(corner.contacts, 2);
   EXPECT_NEAR(corner.split.bearing, corner.weight_x, 1e-5 * std::abs(corner.weight_x));
   EXPECT_NEAR(corner.split.friction, 0.0, 1e-5 * std::abs(corner.weight_x));
-  EXPECT_NEAR(corner.split.friction + corner.split.bearing, -corner.clamp_reaction.x(), 1e-5 * std::abs(corner.weight_x));
+  EXPECT_NEAR(corner.split.friction + corner.split.bearing, -corner.clamp_reaction.x(),
+              1e-5 * std::abs(corner.weight_x));
   // Rough, away from the block: friction on the plate holds the sphere.
   const SplitResult flat = run_corner(0.16, 0.95);
   EXPECT_EQ(flat.contacts, 1);

@@ -46,8 +46,8 @@ Outcome run_strip(int threads, int steps) {
   for (int i = 0; i < 16; ++i)
     for (int j = 0; j < 10; ++j)
       for (int k = 0; k < 2; ++k)
-        dem.particles().add(Vec3(0.004 + 0.0061 * i + 0.0005 * k, 0.004 + 0.0055 * j, 0.00288 + 1e-6 + 0.0052 * k), r, sand,
-                            dem.materials());
+        dem.particles().add(Vec3(0.004 + 0.0061 * i + 0.0005 * k, 0.004 + 0.0055 * j, 0.00288 + 1e-6 + 0.0052 * k), r,
+                            sand, dem.materials());
   CouplingSettings cs;
   cs.substeps = 3;
   CoupledSolver coupled(dem, grid, InterfaceMaterial{}, cs);
@@ -73,7 +73,8 @@ TEST(CoupledThreads, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
   ASSERT_EQ(one.positions.size(), two.positions.size());
   ASSERT_EQ(one.contact_forces.size(), two.contact_forces.size());
   EXPECT_TRUE(same_bits(one.positions[0].data(), two.positions[0].data(), 3 * one.positions.size()));
-  EXPECT_TRUE(same_bits(one.displacements.data(), two.displacements.data(), static_cast<std::size_t>(one.displacements.size())));
+  EXPECT_TRUE(same_bits(one.displacements.data(), two.displacements.data(),
+                        static_cast<std::size_t>(one.displacements.size())));
   EXPECT_TRUE(same_bits(one.contact_forces[0].data(), two.contact_forces[0].data(), 3 * one.contact_forces.size()));
   EXPECT_GT(one.displacements.cwiseAbs().maxCoeff(), 0.0) << "the grid must have been loaded";
 }
@@ -87,7 +88,8 @@ TEST(CoupledThreads, ASceneWithoutAMeshRunsNoFacetSearch) {
     floor.normal = Vec3::UnitZ();
     floor.material = sand;
     s.add_wall(floor);
-    for (int i = 0; i < 5; ++i) s.particles().add(Vec3(0.01 * i, 0.003 * i, 0.005 + 0.011 * i), 0.005, sand, s.materials());
+    for (int i = 0; i < 5; ++i)
+      s.particles().add(Vec3(0.01 * i, 0.003 * i, 0.005 + 0.011 * i), 0.005, sand, s.materials());
   };
   de::Solver bare, wrapped;
   make(bare);
