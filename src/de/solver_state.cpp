@@ -17,6 +17,7 @@ SolverState Solver::save_state() const {
   s.needs_rebuild = needs_rebuild_;
   s.skin = skin_;
   s.time_step = dt_;
+  s.fixed_time_step = settings_.time_step;
   s.time_step_report = dt_report_;
   s.time = time_;
   s.steps = steps_;
@@ -41,6 +42,7 @@ void Solver::restore_state(const SolverState& s) {
   needs_rebuild_ = s.needs_rebuild;
   skin_ = s.skin;
   dt_ = s.time_step;
+  settings_.time_step = s.fixed_time_step;
   dt_report_ = s.time_step_report;
   time_ = s.time;
   steps_ = s.steps;

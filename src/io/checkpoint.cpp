@@ -143,6 +143,7 @@ void put_de(hid_t f, const de::SolverState& s) {
   detail::write_attribute(h, "needs_rebuild", static_cast<long>(s.needs_rebuild));
   detail::write_attribute(h, "skin", s.skin);
   detail::write_attribute(h, "time_step", s.time_step);
+  detail::write_attribute(h, "fixed_time_step", s.fixed_time_step);
   detail::write_attribute(h, "report_step", s.time_step_report.step);
   detail::write_attribute(h, "report_bound", s.time_step_report.bound);
   detail::write_attribute(h, "report_safety", s.time_step_report.safety);
@@ -214,6 +215,7 @@ de::SolverState get_de(hid_t f, const std::vector<std::string>& wall_names) {
   s.needs_rebuild = detail::read_long_attribute(h, "needs_rebuild") != 0;
   s.skin = detail::read_double_attribute(h, "skin");
   s.time_step = detail::read_double_attribute(h, "time_step");
+  s.fixed_time_step = detail::read_double_attribute(h, "fixed_time_step");
   s.time_step_report.step = detail::read_double_attribute(h, "report_step");
   s.time_step_report.bound = detail::read_double_attribute(h, "report_bound");
   s.time_step_report.safety = detail::read_double_attribute(h, "report_safety");

@@ -19,6 +19,7 @@ struct SolverState {
   bool needs_rebuild = true;
   double skin = 0.0;          ///< [m]
   double time_step = 0.0;     ///< [s]
+  double fixed_time_step = 0.0;  ///< settings().time_step (set_time_step changes it) [s]
   TimeStepReport time_step_report;
   double time = 0.0;          ///< [s]
   long steps = 0;
