@@ -50,7 +50,9 @@ if(FEDEM_WITH_OPENMP)
 endif()
 fedem_set_warnings(fedem)
 if(FEDEM_NATIVE)
-  target_compile_options(fedem PRIVATE -march=native)
+  # AVX-512 is left out: GCC 12 reports false -Wmaybe-uninitialized warnings inside Eigen's
+  # AVX-512 kernels, and the DE kernels gain nothing measurable from it over AVX2/FMA.
+  target_compile_options(fedem PRIVATE -march=native -mno-avx512f)
 endif()
 
 configure_file(cmake/build_info.hpp.in ${PROJECT_BINARY_DIR}/include/fedem/build_info.hpp @ONLY)
