@@ -51,7 +51,7 @@ endif()
 fedem_set_warnings(fedem)
 if(FEDEM_NATIVE)
   # AVX-512 is left out: GCC 12 reports false -Wmaybe-uninitialized warnings inside Eigen's
-  # AVX-512 kernels, and the DE kernels gain nothing measurable from it over AVX2/FMA.
+  # AVX-512 kernels; AVX2 and FMA stay on.
   target_compile_options(fedem PRIVATE -march=native -mno-avx512f)
 endif()
 
