@@ -51,9 +51,12 @@ endif()
 fedem_set_warnings(fedem)
 if(FEDEM_NATIVE)
   # PUBLIC: Eigen's fixed-size types (Mat6 in ElasticMaterial, held by RelaxationSolver) are
-  # 32- or 64-byte aligned under AVX/AVX-512 but 16-byte aligned without, so code that includes
-  # fedem's headers must be compiled with the same flag or class layouts differ (heap corruption).
-  target_compile_options(fedem PUBLIC -march=native)
+  # 32-byte aligned under AVX but 16-byte aligned without, so code that includes fedem's headers
+  # (fedem_io, the apps, the tests) must be compiled with the same flags or class layouts and
+  # Eigen's aligned allocations differ (heap corruption seen in fedem-run and the coupled tests).
+  # AVX-512 is left out: GCC 12 reports false -Wmaybe-uninitialized warnings inside Eigen's
+  # AVX-512 kernels; AVX2 and FMA stay on.
+  target_compile_options(fedem PUBLIC -march=native -mno-avx512f)
 endif()
 
 configure_file(cmake/build_info.hpp.in ${PROJECT_BINARY_DIR}/include/fedem/build_info.hpp @ONLY)
