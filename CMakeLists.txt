@@ -50,7 +50,10 @@ if(FEDEM_WITH_OPENMP)
 endif()
 fedem_set_warnings(fedem)
 if(FEDEM_NATIVE)
-  target_compile_options(fedem PRIVATE -march=native)
+  # PUBLIC: Eigen's fixed-size types (Mat6 in ElasticMaterial, held by RelaxationSolver) are
+  # 32- or 64-byte aligned under AVX/AVX-512 but 16-byte aligned without, so code that includes
+  # fedem's headers must be compiled with the same flag or class layouts differ (heap corruption).
+  target_compile_options(fedem PUBLIC -march=native)
 endif()
 
 configure_file(cmake/build_info.hpp.in ${PROJECT_BINARY_DIR}/include/fedem/build_info.hpp @ONLY)
