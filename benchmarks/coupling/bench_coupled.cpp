@@ -158,7 +158,8 @@ int main(int argc, char** argv) {
       static_cast<int>(s.particles().size()), static_cast<int>(coupled.facets().facet_count()),
       static_cast<int>(grid.mesh().element_count()), static_cast<int>(grid.node_count()), threads, coupled.substeps(),
       s.time_step(), coupled.fe_time_step(), fe_steps, de_steps, static_cast<int>(coupled.facet_contacts().size()),
-      static_cast<int>(s.contact_statistics().pair_contacts), coupled.facet_searches(), conv.de_unbalanced_ratio,
+      static_cast<int>(s.contact_statistics().pair_contacts), coupled.facet_searches(),
+      std::isfinite(conv.de_unbalanced_ratio) ? conv.de_unbalanced_ratio : -1.0,  // -1: nothing touching
       conv.fe_residual_ratio, settled, settle_seconds, seconds, seconds / static_cast<double>(de_steps),
       n * static_cast<double>(de_steps) / seconds, t_de / parts, t_fe / parts, t_cp / parts);
   return 0;

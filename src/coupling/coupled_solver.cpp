@@ -83,19 +83,22 @@ void CoupledSolver::initialize() {
 }
 
 void CoupledSolver::load_fe_state() {
+  nodes_moving_ = false;
   for (Index i = 0; i < fe_->node_count(); ++i) {
     node_x_[static_cast<std::size_t>(i)] = fe_->position(i);
     node_v_[static_cast<std::size_t>(i)] = fe_->velocity(i);
+    nodes_moving_ |= node_v_[static_cast<std::size_t>(i)] != Vec3::Zero();
   }
 }
 
 void CoupledSolver::update_broad_phase() {
   const de::ParticleSet& p = de_.particles();
   bool search = position_at_search_.size() != static_cast<std::size_t>(p.size());
-  if (grid_.empty() || !grid_.valid(facets_)) {
+  if (grid_.empty() || (facets_moved_ && !grid_.valid(facets_))) {
     grid_.build(facets_, cell_, margin_);
     search = true;
   }
+  facets_moved_ = false;
   if (!search) {
     // Candidates stay complete while every sphere is within a skin of where it was searched
     // (FacetGrid: facets within r + skin of that point are listed while the grid is valid).
@@ -183,9 +186,13 @@ void CoupledSolver::de_substep() {
   de_.integrate();
   de_.advance_walls();
   const auto t3 = Clock::now();
-  // Between FE steps the facets move with the nodal velocities.
-  for (std::size_t i = 0; i < node_x_.size(); ++i) node_x_[i] += dt * node_v_[i];
-  facets_.refresh(node_x_);
+  // Between FE steps the facets move with the nodal velocities (nothing to do when the mesh is
+  // at rest, e.g. fully held).
+  if (nodes_moving_) {
+    for (std::size_t i = 0; i < node_x_.size(); ++i) node_x_[i] += dt * node_v_[i];
+    facets_.refresh(node_x_);
+    facets_moved_ = true;
+  }
   const auto t4 = Clock::now();
   timers_.de += seconds(t0, t1) + seconds(t2, t3);
   timers_.coupling += seconds(t1, t2) + seconds(t3, t4);
@@ -219,6 +226,7 @@ void CoupledSolver::step() {
   const auto t2 = Clock::now();
   load_fe_state();
   facets_.refresh(node_x_);
+  facets_moved_ = true;
   const auto t3 = Clock::now();
   timers_.coupling += seconds(t0, t1) + seconds(t2, t3);
   timers_.fe += seconds(t1, t2);

@@ -145,6 +145,8 @@ class CoupledSolver {
   bool initialized_ = false;
   bool de_automatic_ = true;
   bool rolling_ = false;
+  bool nodes_moving_ = false;      // some FE node velocity is non-zero (facets move between FE steps)
+  bool facets_moved_ = true;       // facets refreshed since the last grid validity check
   double lambda_potential_ = 0.0;  // one interface contact per sphere, max over spheres [1/s²]
   int n_ = 1;
   long searches_ = 0, narrow_passes_ = 0;

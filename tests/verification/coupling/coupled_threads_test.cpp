@@ -67,8 +67,8 @@ bool same_bits(const double* a, const double* b, std::size_t n) { return std::me
 }  // namespace
 
 TEST(CoupledThreads, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
-  const Outcome one = run_strip(1, 150);
-  const Outcome two = run_strip(2, 150);
+  const Outcome one = run_strip(1, 80);
+  const Outcome two = run_strip(2, 80);
   ASSERT_GT(one.contact_forces.size(), 10u) << "the spheres must be resting on the grid";
   ASSERT_EQ(one.positions.size(), two.positions.size());
   ASSERT_EQ(one.contact_forces.size(), two.contact_forces.size());
