@@ -46,7 +46,7 @@ Outcome run_strip(int threads, int steps) {
   for (int i = 0; i < 16; ++i)
     for (int j = 0; j < 10; ++j)
       for (int k = 0; k < 2; ++k)
-        dem.particles().add(Vec3(0.004 + 0.0061 * i + 0.0005 * k, 0.004 + 0.0055 * j, 0.00288 + 1e-6 + 0.0052 * k), r,
+        dem.particles().add(Vec3(0.004 + 0.0061 * i + 0.0005 * k, 0.004 + 0.0055 * j, 0.00288 + 0.0052 * k), r,
                             sand, dem.materials());
   CouplingSettings cs;
   cs.substeps = 3;
@@ -67,8 +67,8 @@ bool same_bits(const double* a, const double* b, std::size_t n) { return std::me
 }  // namespace
 
 TEST(CoupledThreads, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
-  const Outcome one = run_strip(1, 80);
-  const Outcome two = run_strip(2, 80);
+  const Outcome one = run_strip(1, 120);
+  const Outcome two = run_strip(2, 120);
   ASSERT_GT(one.contact_forces.size(), 10u) << "the spheres must be resting on the grid";
   ASSERT_EQ(one.positions.size(), two.positions.size());
   ASSERT_EQ(one.contact_forces.size(), two.contact_forces.size());
