@@ -14,19 +14,27 @@ void ContactList::clear() { *this = ContactList{}; }
 void ContactList::rebuild(std::vector<Index>&& new_a, std::vector<Index>&& new_b) {
   const std::size_t n = new_a.size();
   std::vector<ContactHistory> new_history(n);
-  // Both lists are sorted by (a, b): merge, carrying the history of surviving pairs.
+  // K_N of the last evaluation travels with the history: the time-step bound taken right
+  // after a rebuild reads it, and a nonzero K_N marks the pairs whose history must be cleared
+  // if they no longer touch. New pairs were not touching at the last evaluation (the skin
+  // guarantees it), so they start at 0.
+  std::vector<double> new_stiffness(n, 0.0);
+  // Both lists are sorted by (a, b): merge, carrying the state of surviving pairs.
   std::size_t old = 0;
   for (std::size_t k = 0; k < n; ++k) {
     while (old < a.size() && (a[old] < new_a[k] || (a[old] == new_a[k] && b[old] < new_b[k]))) ++old;
-    if (old < a.size() && a[old] == new_a[k] && b[old] == new_b[k]) new_history[k] = history[old];
+    if (old < a.size() && a[old] == new_a[k] && b[old] == new_b[k]) {
+      new_history[k] = history[old];
+      new_stiffness[k] = normal_stiffness[old];
+    }
   }
   a = std::move(new_a);
   b = std::move(new_b);
   history = std::move(new_history);
+  normal_stiffness = std::move(new_stiffness);
   force.assign(n, Vec3::Zero());
   torque_a.assign(n, Vec3::Zero());
   torque_b.assign(n, Vec3::Zero());
-  normal_stiffness.assign(n, 0.0);
 }
 
 void ContactAdjacency::build(const ContactList& contacts, Index particle_count) {

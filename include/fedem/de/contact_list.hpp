@@ -26,8 +26,9 @@ struct ContactList {
   [[nodiscard]] Index active_count() const;
   void clear();
 
-  /// Replace the pairs by `new_a`/`new_b` (sorted by (a, b)), keeping the history of pairs
-  /// present in both (a linear merge of two sorted lists).
+  /// Replace the pairs by `new_a`/`new_b` (sorted by (a, b)), keeping the history and the
+  /// normal stiffness of pairs present in both (a linear merge of two sorted lists); forces and
+  /// torques restart at zero.
   void rebuild(std::vector<Index>&& new_a, std::vector<Index>&& new_b);
 };
 

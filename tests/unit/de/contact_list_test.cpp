@@ -42,10 +42,10 @@ TEST(ContactList, RebuildKeepsTheHistoryOfSurvivingPairs) {
       EXPECT_EQ(h.normal, Vec3::Zero());
     }
   }
-  // Per-step outputs are reset to "not touching" and sized with the list.
+  // Per-step outputs are reset and sized with the list.
   EXPECT_EQ(list.force.size(), 8u);
   EXPECT_EQ(list.torque_b.size(), 8u);
-  EXPECT_EQ(list.active_count(), 0);
+  EXPECT_EQ(list.active_count(), 0);  // no stiffness was ever set
 }
 
 TEST(ContactList, RebuildToEmptyAndBack) {
@@ -73,4 +73,19 @@ TEST(ContactAdjacency, ListsEachParticlesContactsInContactOrder) {
   EXPECT_EQ(entries(2), (std::vector<Index>{3 << 1}));
   EXPECT_EQ(entries(3), (std::vector<Index>{(1 << 1) | 1, (2 << 1) | 1, (3 << 1) | 1}));
   EXPECT_TRUE(entries(4).empty());
+}
+
+TEST(ContactList, RebuildKeepsTheStiffnessOfTheLastEvaluationForSurvivingPairs) {
+  // The time-step bound right after a rebuild reads normal_stiffness: surviving pairs keep
+  // the K_N of the last force evaluation, new pairs (not touching then) have none. This also
+  // marks every pair that carries history, so a pair that stops touching right after a
+  // rebuild still forgets it.
+  ContactList list;
+  list.rebuild({0, 1}, {1, 2});
+  list.normal_stiffness = {5e5, 0.0};
+  list.history[0] = tagged(0, 1);
+  list.rebuild({0, 1, 2}, {1, 2, 3});
+  EXPECT_EQ(list.normal_stiffness, (std::vector<double>{5e5, 0.0, 0.0}));
+  EXPECT_EQ(list.active_count(), 1);
+  EXPECT_EQ(list.force[0], Vec3::Zero());  // outputs of the coming step start from zero
 }

@@ -118,3 +118,34 @@ TEST(SolverKinematics, PairForcesAreEqualAndOpposite) {
   EXPECT_EQ(s.contact_statistics().pair_contacts, 0);
   EXPECT_EQ(s.unbalanced_force_ratio(), 0.0);  // no contacts: defined as 0
 }
+
+TEST(SolverKinematics, ContactEndingAtARebuildForgetsItsShearHistory) {
+  // Load the shear spring, separate the spheres by a hair (the pair stays in the list, within
+  // the skin) in the very step the neighbour lists are rebuilt, then bring them back at rest:
+  // the new contact must start without shear, not resume the old one.
+  Solver s = loaded_pair();
+  ParticleSet& p = s.particles();
+  const Vec3 n0 = (p.position[0] - p.position[1]).normalized();
+  const Vec3 t = n0.unitOrthogonal();
+  const Vec3 x0 = p.position[0];
+  p.velocity[0] = 0.01 * t;
+  for (int k = 0; k < 100; ++k) {
+    s.begin_step();
+    s.compute_forces();
+  }
+  ASSERT_GT(s.pair_contacts().history[0].shear_force.norm(), 0.0);
+  p.position[0] = x0 + 0.0003 * n0;  // 0.1 mm apart: not touching, well within the skin
+  p.velocity[0].setZero();
+  s.invalidate_neighbors();
+  s.begin_step();
+  s.compute_forces();
+  ASSERT_EQ(s.contact_statistics().pair_contacts, 0);
+  ASSERT_EQ(s.pair_contacts().size(), 1);  // still a candidate pair
+  p.position[0] = x0;  // back into contact, at rest
+  s.begin_step();
+  s.compute_forces();
+  ASSERT_EQ(s.contact_statistics().pair_contacts, 1);
+  const Vec3 f = s.pair_contacts().force[0];
+  // Zero up to the rounding of the projection on n (the old shear force was 0.25 N).
+  EXPECT_LT((f - f.dot(n0) * n0).norm(), 1e-12 * f.norm()) << "the new contact inherited the old shear force";
+}

@@ -16,7 +16,7 @@ using namespace fedem::de;
 namespace {
 
 /// The exact stability limit 2/√λ_max of undamped leapfrog for the linearised contact network
-/// of `s` (its current touching contacts): λ_max of M^{-1/2} K M^{-1/2}, K assembled from each
+/// of `s` (the candidate pairs and wall contacts that overlap now): λ_max of M^{-1/2} K M^{-1/2}, K assembled from each
 /// contact's normal spring K_N, two tangential springs K_T acting on the contact-point
 /// displacement (translation plus rotation × arm) and two rolling springs K_r on the relative
 /// rotation, M = diag(m, m, m, I, I, I) of the free particles (fixed ones drop out).
@@ -42,12 +42,12 @@ double exact_critical_step(const Solver& s) {
   const ContactList& pairs = s.pair_contacts();
   for (Index c = 0; c < pairs.size(); ++c) {
     const auto q = static_cast<std::size_t>(c);
-    if (pairs.normal_stiffness[q] <= 0.0) continue;
     const Index i = pairs.a[q], j = pairs.b[q];
     const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
     const Vec3 d = p.position[ui] - p.position[uj];
     const Vec3 nrm = d.normalized();
     const double overlap = p.radius[ui] + p.radius[uj] - d.norm();
+    if (overlap <= 0.0) continue;  // touching decided from the geometry, not the list's K_N
     const Vec3 arm_i = -(p.radius[ui] - 0.5 * overlap) * nrm, arm_j = (p.radius[uj] - 0.5 * overlap) * nrm;
     const PairParameters& pp = mats.pair(p.material[ui], p.material[uj]);
     const ContactParameters cp = make_contact_parameters(mats[p.material[ui]].young_modulus, p.radius[ui],
@@ -70,11 +70,11 @@ double exact_critical_step(const Solver& s) {
   const ContactList& walls = s.wall_contacts();
   for (Index c = 0; c < walls.size(); ++c) {
     const auto q = static_cast<std::size_t>(c);
-    if (walls.normal_stiffness[q] <= 0.0) continue;
     const Index i = walls.a[q];
     const auto ui = static_cast<std::size_t>(i);
     const Wall& w = s.walls()[static_cast<std::size_t>(walls.b[q])];
     const double r = p.radius[ui];
+    if (w.distance(p.position[ui]) >= r) continue;
     const Vec3 arm = -(r - 0.5 * (r - w.distance(p.position[ui]))) * w.normal;
     const PairParameters& pp = mats.pair(p.material[ui], w.material);
     const ContactParameters cp = make_contact_parameters(mats[p.material[ui]].young_modulus, r,
@@ -223,4 +223,16 @@ TEST(CriticalTimeStep, BoundIsBelowTheExactLimitForSpheresOnAWall) {
     EXPECT_GE(cl.contact_statistics().wall_contacts, 1);
     expect_bound_safe(cl, ("cluster on floor, alpha " + std::to_string(c.alpha) + " beta_r " + std::to_string(c.beta_r)).c_str());
   }
+}
+
+TEST(CriticalTimeStep, BoundAfterANeighbourRebuildStillCountsTheContacts) {
+  // The automatic step is re-derived at every neighbour rebuild. It must still see the
+  // touching contacts then, not fall back to the a-priori one-contact estimate of a loose
+  // particle (which in a dense cluster lies far above the exact limit).
+  Solver s = random_cluster(40, 3.0, 0.1, 0.05, true, 77);
+  ASSERT_GT(s.contact_statistics().pair_contacts, 40);
+  s.invalidate_neighbors();
+  s.begin_step();  // rebuild, then the new bound (the cluster's overlaps are not for stepping)
+  ASSERT_GE(s.rebuild_count(), 2);
+  expect_bound_safe(s, "after a rebuild");
 }

@@ -15,24 +15,31 @@ using namespace fedem::de;
 
 namespace {
 
-/// The 300-sphere bed of settled_bed_test, settled (unbalanced-force ratio < 0.01), with a
-/// servo wall added just above its top. Returns the servo wall's index.
-Index settled_bed_with_servo(Solver& s, double target_stress, double max_speed) {
+constexpr double kSide = 0.036;  // box edge [m]
+
+/// The 300-sphere bed of settled_bed_test in its 36 mm box, settled (unbalanced-force ratio
+/// < 0.01).
+Solver settled_bed() {
+  Solver s;
   const int sand = s.materials().add(test::grain("sand", 1e7, 0.54, 0.1, 0.05, 0.1));
   const int smooth = s.materials().add(test::grain("smooth", 1e7, 0.0));
-  const double side = 0.036;
-  test::add_open_box(s, side, side, sand, smooth);
-  test::add_lattice_bed(s, 300, side, side, 0.0025, 0.0035, sand, 42);
+  test::add_open_box(s, kSide, kSide, sand, smooth);
+  test::add_lattice_bed(s, 300, kSide, kSide, 0.0025, 0.0035, sand, 42);
   s.initialize();
-  for (long k = 0; k < 40 && !(k > 10 && s.unbalanced_force_ratio() < 0.01); ++k) s.run(500);
+  for (long k = 0; k < 80 && !(k > 10 && s.unbalanced_force_ratio() < 0.01); ++k) s.run(500);
   EXPECT_LT(s.unbalanced_force_ratio(), 0.01) << "the bed did not settle";
+  return s;
+}
+
+/// Add a servo wall (frictionless, material 1) just above the bed's top; returns its index.
+Index add_servo_top(Solver& s, double target_stress, double max_speed) {
   double top = 0.0;
   for (Index i = 0; i < s.particles().size(); ++i)
     top = std::max(top, s.particles().position[static_cast<std::size_t>(i)].z() + s.particles().radius[static_cast<std::size_t>(i)]);
-  Wall w = test::plane("top", Vec3(0.0, 0.0, top + 0.0005), -Vec3::UnitZ(), smooth);
+  Wall w = test::plane("top", Vec3(0.0, 0.0, top + 0.0005), -Vec3::UnitZ(), 1);
   w.control = WallControl::kServo;
   w.target_stress = target_stress;
-  w.area = side * side;
+  w.area = kSide * kSide;
   w.max_speed = max_speed;
   const Index id = s.add_wall(w);
   s.initialize();  // checks the servo wall's settings and rebuilds the lists
@@ -43,9 +50,10 @@ Index settled_bed_with_servo(Solver& s, double target_stress, double max_speed) 
 
 TEST(ServoWall, HoldsTargetStressWithinOnePercent) {
   test::use_one_thread_for_small_scene();
+  const Solver bed = settled_bed();
   for (const double target : {5e3, 49e3}) {  // a light load, and the pullout test's 49 kPa
-    Solver s;
-    const Index top = settled_bed_with_servo(s, target, 0.05);
+    Solver s = bed;  // both loads start from the same settled bed
+    const Index top = add_servo_top(s, target, 0.05);
     const Wall& w = s.walls()[static_cast<std::size_t>(top)];
     // Approach and convergence: let the wall find the bed and the stress settle.
     long steps = 0;
