@@ -10,7 +10,10 @@ function(fedem_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+  # Labels come from the folder (LABELS directory property, see fedem_add_test_folder): a
+  # label list passed through gtest_discover_tests' PROPERTIES loses all but its first item.
+  set_property(DIRECTORY APPEND PROPERTY LABELS ${T_LABELS})
+  gtest_discover_tests(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT}
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
