@@ -62,7 +62,8 @@ void CellGrid::find_pairs(const std::vector<Vec3>& positions, const std::vector<
   // Each thread takes a contiguous range of i (static schedule) and appends its pairs in i
   // order; concatenating the thread buffers in thread order gives the same list for any
   // thread count.
-  const int threads = thread_count();
+  // Small scenes search on one thread: a parallel region would cost more than it shares.
+  const int threads = n > 4096 ? thread_count() : 1;
   thread_a_.resize(static_cast<std::size_t>(threads));
   thread_b_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)

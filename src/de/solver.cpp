@@ -14,6 +14,10 @@
 namespace fedem::de {
 namespace {
 
+/// Loops shorter than this run on one thread: below it the fork/join of a parallel region costs
+/// more than the work it shares (results are the same either way).
+constexpr fedem::Index kParallelMin = 4096;
+
 inline double sign(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
 
 /// Cundall local damping of one force (or moment) vector, component by component:
@@ -158,7 +162,7 @@ void Solver::compute_pair_forces() {
   const double dt = dt_;
   double max_ratio = 0.0;
   Index touching = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching)
+#pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMin)
   for (Index c = 0; c < nc; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const auto i = static_cast<std::size_t>(pairs_.a[k]);
@@ -211,7 +215,7 @@ void Solver::compute_pair_forces() {
 
   // Second pass: each particle sums its contacts in contact order (race-free, deterministic).
   const Index n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (Index i = 0; i < n; ++i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (Index e = adjacency_.offset[static_cast<std::size_t>(i)]; e < adjacency_.offset[static_cast<std::size_t>(i) + 1]; ++e) {
@@ -238,7 +242,7 @@ void Solver::compute_wall_forces() {
   const double dt = dt_;
   double max_ratio = stats_.max_overlap_ratio;
   Index touching = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching)
+#pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMin)
   for (Index c = 0; c < nc; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const auto i = static_cast<std::size_t>(wall_pairs_.a[k]);
@@ -316,7 +320,7 @@ void Solver::integrate() {
   double max_travel2 = max_travel2_;
   double max_step_ratio = 0.0;
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_travel2, max_step_ratio) reduction(| : bad)
+#pragma omp parallel for schedule(static) reduction(max : max_travel2, max_step_ratio) reduction(| : bad) if (n > kParallelMin)
   for (Index ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     if (p.flags[i] & kFixed) {  // kinematic: moves with its prescribed velocity
