@@ -24,7 +24,9 @@ TEST(SphereBoxVolume, WhollyInsideOrOutside) {
   const Box box(Vec3(0, 0, 0), Vec3(1, 1, 1));
   EXPECT_DOUBLE_EQ(sphere_box_volume(Vec3(0.5, 0.5, 0.5), 0.2, box), ball(0.2));
   EXPECT_EQ(sphere_box_volume(Vec3(1.5, 0.5, 0.5), 0.2, box), 0.0);
-  EXPECT_EQ(sphere_box_volume(Vec3(1.2, 0.5, 0.5), 0.2, box), 0.0);  // touching from outside
+  // Touching from outside; 1.25 and 0.25 are exact in binary, so the sphere is exactly tangent
+  // (with 1.2 and 0.2 it overlaps the box by a round-off sliver).
+  EXPECT_EQ(sphere_box_volume(Vec3(1.25, 0.5, 0.5), 0.25, box), 0.0);
 }
 
 TEST(SphereBoxVolume, HalvesQuartersAndEighthsBySymmetry) {
