@@ -44,13 +44,15 @@ int main(int argc, char** argv) {
   long particles = 20000, steps = 1000;
   int threads = fedem::thread_count();
   std::string packing, save;
+  bool settle_packing = false;
   po::options_description opts("fedem-bench-de options");
   opts.add_options()("help,h", "show this help")
       ("particles", po::value(&particles)->default_value(particles), "number of spheres (ignored with --packing)")
       ("threads", po::value(&threads)->default_value(threads), "OpenMP threads")
       ("steps", po::value(&steps)->default_value(steps), "timed steps after settling")
       ("packing", po::value(&packing), "start from this settled `x y z r` bed instead of preparing one")
-      ("save-packing", po::value(&save), "write the settled bed as `x y z r` to this file");
+      ("save-packing", po::value(&save), "write the settled bed as `x y z r` to this file")
+      ("settle", po::bool_switch(&settle_packing), "settle a --packing bed before timing (as a prepared one)");
   po::variables_map vm;
   try {
     po::store(po::parse_command_line(argc, argv, opts), vm);
@@ -99,7 +101,7 @@ int main(int argc, char** argv) {
   s.initialize();
 
   const auto t_prep = std::chrono::steady_clock::now();
-  if (packing.empty()) {
+  if (packing.empty() || settle_packing) {
     // Settle: at least the free-fall time of the lattice top (slowed by damping), then until
     // quasi-static (unbalanced-force ratio < 0.01), at most 1 s of simulated time.
     double top = 0.0;
