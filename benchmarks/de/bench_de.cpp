@@ -102,11 +102,13 @@ int main(int argc, char** argv) {
 
   const auto t_prep = std::chrono::steady_clock::now();
   if (packing.empty() || settle_packing) {
-    // Settle: at least the free-fall time of the lattice top (slowed by damping), then until
+    // Settle: at least the free-fall time of a prepared lattice's top (slowed by damping), then until
     // quasi-static (unbalanced-force ratio < 0.01), at most 1 s of simulated time.
     double top = 0.0;
     for (const Vec3& x : s.particles().position) top = std::max(top, x.z());
-    const long min_steps = static_cast<long>(1.3 * std::sqrt(2.0 * top / (9.81 * (1.0 - settings.local_damping))) / dt);
+    // A given packing is nearly in place: no minimum (its falling grains keep the ratio high).
+    const long min_steps =
+        packing.empty() ? static_cast<long>(1.3 * std::sqrt(2.0 * top / (9.81 * (1.0 - settings.local_damping))) / dt) : 0;
     const long limit = static_cast<long>(1.0 / dt);
     while (s.step_count() < limit) {
       s.run(2000);
