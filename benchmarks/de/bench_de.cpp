@@ -10,6 +10,7 @@
 #include <random>
 
 #include "fedem/core/parallel.hpp"
+#include "fedem/de/paper_materials.hpp"
 #include "fedem/de/size_distribution.hpp"
 #include "fedem/de/solver.hpp"
 #include "fedem/io/sample_text.hpp"
@@ -70,11 +71,8 @@ int main(int argc, char** argv) {
   SolverSettings settings;
   settings.local_damping = 0.2;
   Solver s(settings);
-  const int sand = s.materials().add({.name = "pullout sand", .density = 2640.0, .young_modulus = 100e6,
-                                      .stiffness_ratio = 0.1, .friction = 0.54, .rolling_stiffness = 0.05,
-                                      .rolling_limit = 0.1});
-  const int smooth = s.materials().add({.name = "smooth wall", .density = 2640.0, .young_modulus = 100e6,
-                                        .stiffness_ratio = 0.1, .friction = 0.0});
+  const int sand = s.materials().add(pullout_sand());  // Table 1, η_r = 0.1
+  const int smooth = s.materials().add(smooth_wall(pullout_sand()));
   add_box(s, smooth);
 
   if (!packing.empty()) {

@@ -7,6 +7,7 @@
 
 #include "fedem/core/error.hpp"
 #include "fedem/de/size_distribution.hpp"
+#include "fedem/de/paper_materials.hpp"
 #include "fedem/de/solver.hpp"
 
 using fedem::Vec3;
@@ -19,21 +20,8 @@ struct Scene {
   Solver solver;
   int sand = -1, wall = -1;
   Scene() {
-    Material m;
-    m.name = "footing sand";
-    m.density = 2650.0;
-    m.young_modulus = 38e6;
-    m.stiffness_ratio = 0.25;
-    m.friction = 0.68;
-    m.rolling_stiffness = 0.01;
-    m.rolling_limit = 0.1;
-    sand = solver.materials().add(m);
-    Material w = m;
-    w.name = "smooth wall";
-    w.friction = 0.0;
-    w.rolling_stiffness = 0.0;
-    w.rolling_limit = 0.0;
-    wall = solver.materials().add(w);
+    sand = solver.materials().add(footing_sand());
+    wall = solver.materials().add(smooth_wall(footing_sand()));
   }
 };
 

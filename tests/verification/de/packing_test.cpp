@@ -10,6 +10,7 @@
 #include "fedem/core/error.hpp"
 #include "fedem/core/parallel.hpp"
 #include "fedem/de/size_distribution.hpp"
+#include "fedem/de/paper_materials.hpp"
 #include "fedem/de/solver.hpp"
 
 using fedem::Vec3;
@@ -22,21 +23,8 @@ struct Scene {
   Solver solver;
   int sand = -1, wall = -1;
   Scene() {
-    Material m;
-    m.name = "pullout sand";
-    m.density = 2640.0;
-    m.young_modulus = 100e6;
-    m.stiffness_ratio = 0.1;
-    m.friction = 0.54;
-    m.rolling_stiffness = 0.05;
-    m.rolling_limit = 0.1;
-    sand = solver.materials().add(m);
-    Material w = m;
-    w.name = "smooth wall";
-    w.friction = 0.0;
-    w.rolling_stiffness = 0.0;
-    w.rolling_limit = 0.0;
-    wall = solver.materials().add(w);
+    sand = solver.materials().add(pullout_sand());
+    wall = solver.materials().add(smooth_wall(pullout_sand()));
   }
 };
 
