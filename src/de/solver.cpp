@@ -44,12 +44,18 @@ void Solver::initialize() {
   if (!(s.time_step >= 0.0)) throw InputError("time_step must be >= 0 (0 selects the automatic step)");
   if (!(s.time_step_safety > 0.0 && s.time_step_safety <= 1.0)) throw InputError("time_step_safety must be in (0, 1]");
   if (!(s.skin >= 0.0)) throw InputError("skin must be >= 0");
-  for (const Wall& w : walls_) {
+  for (Wall& w : walls_) {
+    if (w.finite()) {
+      if (!(std::abs(w.axis.norm() - 1.0) < 1e-9 && std::abs(w.axis.dot(w.normal)) < 1e-9 && w.half_u > 0.0 && w.half_v > 0.0))
+        throw InputError("wall '" + w.name + "': a finite wall needs a unit axis in its plane and half-widths > 0");
+      if (w.area <= 0.0 && std::isfinite(w.half_u) && std::isfinite(w.half_v)) w.area = 4.0 * w.half_u * w.half_v;
+    }
     if (w.material < 0 || w.material >= materials_.size()) throw InputError("wall '" + w.name + "': material id out of range");
     if (w.control == WallControl::kServo && !(w.area > 0.0 && w.target_stress >= 0.0 && w.servo_relaxation > 0.0 &&
                                               w.servo_relaxation <= 1.0 && w.max_speed > 0.0))
       throw InputError("wall '" + w.name + "': a servo wall needs area > 0, target_stress >= 0, servo_relaxation in (0, 1] and max_speed > 0");
   }
+  finite_walls_ = std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.finite(); });
   rolling_ = materials_.any_rolling();
   const double r_min = particles_.empty() ? 0.0 : *std::min_element(particles_.radius.begin(), particles_.radius.end());
   skin_ = s.skin > 0.0 ? s.skin : 0.4 * r_min;
@@ -98,7 +104,9 @@ void Solver::rebuild_neighbors() {
     const double r = particles_.radius[static_cast<std::size_t>(i)];
     for (Index w = 0; w < static_cast<Index>(walls_.size()); ++w) {
       const double d = walls_[static_cast<std::size_t>(w)].distance(x);
-      if (d < r + skin_ && d > -r) {
+      const Wall& wall = walls_[static_cast<std::size_t>(w)];
+      // A finite wall: within the skin of its rectangle, and never from behind.
+      if (d < r + skin_ && d > (finite_walls_ && wall.finite() ? 0.0 : -r) && (!finite_walls_ || wall.covers(x, skin_))) {
         wa.push_back(i);
         wb.push_back(w);
       }
@@ -234,7 +242,7 @@ void Solver::compute_pair_forces() {
   }
 }
 
-template <Rolling R>
+template <Rolling R, bool Finite>
 void Solver::compute_wall_forces() {
   const Index nc = wall_pairs_.size();
   const ParticleSet& p = particles_;
@@ -248,7 +256,9 @@ void Solver::compute_wall_forces() {
     const auto i = static_cast<std::size_t>(wall_pairs_.a[k]);
     const Wall& w = walls_[static_cast<std::size_t>(wall_pairs_.b[k])];
     const double r = p.radius[i];
-    const double overlap = r - w.distance(p.position[i]);
+    const double dw = w.distance(p.position[i]);
+    // Finite wall: no contact once the centre leaves the rectangle or passes behind the plane.
+    const double overlap = Finite && w.finite() && !(dw > 0.0 && w.covers(p.position[i])) ? 0.0 : r - dw;
     if (overlap <= 0.0) {
       if (wall_pairs_.normal_stiffness[k] != 0.0) {
         wall_pairs_.history[k] = ContactHistory{};
@@ -304,10 +314,12 @@ void Solver::compute_wall_forces() {
 void Solver::compute_forces() {
   if (rolling_) {
     compute_pair_forces<Rolling::kOn>();
-    compute_wall_forces<Rolling::kOn>();
+    if (finite_walls_) compute_wall_forces<Rolling::kOn, true>();
+    else compute_wall_forces<Rolling::kOn, false>();
   } else {
     compute_pair_forces<Rolling::kOff>();
-    compute_wall_forces<Rolling::kOff>();
+    if (finite_walls_) compute_wall_forces<Rolling::kOff, true>();
+    else compute_wall_forces<Rolling::kOff, false>();
   }
 }
 

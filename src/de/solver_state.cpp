@@ -1,5 +1,7 @@
 #include "fedem/de/solver_state.hpp"
 
+#include <algorithm>
+
 #include "fedem/core/error.hpp"
 
 namespace fedem::de {
@@ -39,6 +41,7 @@ void Solver::restore_state(const SolverState& s) {
   position_at_build_ = s.position_at_build;
   wall_point_at_build_ = s.wall_point_at_build;
   rolling_ = s.rolling;
+  finite_walls_ = std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.finite(); });
   needs_rebuild_ = s.needs_rebuild;
   skin_ = s.skin;
   dt_ = s.time_step;

@@ -428,8 +428,17 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       w.area = n["area"].as<double>();
       w.servo_relaxation = n["servo_relaxation"].as<double>();
       w.max_speed = n["max_speed"].as<double>();
+      w.half_u = n["half_u"].as<double>();
+      w.half_v = n["half_v"].as<double>();
+      if (w.finite()) {
+        if (!n["axis"]) rep.fail(n, p + ".axis", "a finite wall (half_u or half_v given) needs axis");
+        require_unit(n["axis"], p + ".axis", rep);
+        w.axis = vec(n["axis"]).normalized();
+        if (std::abs(w.axis.dot(w.normal)) > 1e-9) rep.fail(n["axis"], p + ".axis", "must lie in the wall's plane (normal to normal)");
+        if (w.area <= 0.0 && std::isfinite(w.half_u) && std::isfinite(w.half_v)) w.area = 4.0 * w.half_u * w.half_v;
+      }
       if (w.control == de::WallControl::kServo && !(w.area > 0.0))
-        rep.fail(n["area"], p + ".area", "a servo wall needs area > 0");
+        rep.fail(n["area"], p + ".area", "a servo wall needs area > 0 (or both half-widths finite)");
       add_wall(w, n["name"], p + ".name");
     }
   }

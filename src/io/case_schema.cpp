@@ -125,6 +125,12 @@ std::vector<KeySpec> build_schema() {
   s.push_back(nonnegative("walls[].area", D, "0", "m²", "area the stress acts on (required > 0 for servo)"));
   s.push_back(real("walls[].servo_relaxation", D, "0.3", "-", 0.0, 1.0, true, false, "servo gain γ (fedem/de/wall.hpp)"));
   s.push_back(positive("walls[].max_speed", D, "0.05", "m/s", "servo speed cap"));
+  s.push_back(vec3("walls[].axis", O, "", "-",
+                   "in-plane unit axis u of a finite wall's rectangle (required when half_u or half_v is finite)"));
+  s.push_back(positive("walls[].half_u", D, ".inf", "m", "half-width of the wall along axis, about point; .inf = unbounded"));
+  s.push_back(positive("walls[].half_v", D, ".inf", "m",
+                       "half-width along normal × axis; a particle whose centre projects outside the rectangle does "
+                       "not touch the wall; a finite servo wall with area 0 takes the rectangle's area"));
   // ---- fe -----------------------------------------------------------------------------------
   s.push_back(section("fe", O, "the FE structure; absent = no FE domain"));
   s.push_back(choice("fe.mesh", R, "", "geogrid|gmsh", "generated geogrid (fe.geogrid) or a Gmsh MSH 4.1 hex8 file"));

@@ -102,8 +102,8 @@ void put_de(hid_t f, const de::SolverState& s) {
   }
   {
     H5Handle w = detail::create_group(g.get(), "walls");
-    std::vector<Vec3> point, normal, velocity, force, displacement;
-    std::vector<double> target, area, relaxation, speed, stiffness;
+    std::vector<Vec3> point, normal, velocity, force, displacement, axis;
+    std::vector<double> target, area, relaxation, speed, stiffness, half_u, half_v;
     std::vector<int> material, control, count;
     for (const de::Wall& x : s.walls) {
       point.push_back(x.point);
@@ -111,6 +111,9 @@ void put_de(hid_t f, const de::SolverState& s) {
       velocity.push_back(x.velocity);
       force.push_back(x.force);
       displacement.push_back(x.displacement);
+      axis.push_back(x.axis);
+      half_u.push_back(x.half_u);
+      half_v.push_back(x.half_v);
       target.push_back(x.target_stress);
       area.push_back(x.area);
       relaxation.push_back(x.servo_relaxation);
@@ -125,6 +128,9 @@ void put_de(hid_t f, const de::SolverState& s) {
     put_vec3s(w.get(), "velocity", velocity);
     put_vec3s(w.get(), "force", force);
     put_vec3s(w.get(), "displacement", displacement);
+    put_vec3s(w.get(), "axis", axis);
+    put_doubles(w.get(), "half_u", half_u);
+    put_doubles(w.get(), "half_v", half_v);
     put_doubles(w.get(), "target_stress", target);
     put_doubles(w.get(), "area", area);
     put_doubles(w.get(), "servo_relaxation", relaxation);
@@ -179,11 +185,12 @@ de::SolverState get_de(hid_t f, const std::vector<std::string>& wall_names) {
     H5Handle w = detail::open_group(g.get(), "walls");
     const auto point = get_vec3s(w.get(), "point"), normal = get_vec3s(w.get(), "normal"),
                velocity = get_vec3s(w.get(), "velocity"), force = get_vec3s(w.get(), "force"),
-               displacement = get_vec3s(w.get(), "displacement");
+               displacement = get_vec3s(w.get(), "displacement"), axis = get_vec3s(w.get(), "axis");
     const auto target = detail::read_doubles(w.get(), "target_stress"), area = detail::read_doubles(w.get(), "area"),
                relaxation = detail::read_doubles(w.get(), "servo_relaxation"),
                speed = detail::read_doubles(w.get(), "max_speed"),
-               stiffness = detail::read_doubles(w.get(), "contact_stiffness");
+               stiffness = detail::read_doubles(w.get(), "contact_stiffness"),
+               half_u = detail::read_doubles(w.get(), "half_u"), half_v = detail::read_doubles(w.get(), "half_v");
     const auto material = get_ints<int>(w.get(), "material"), control = get_ints<int>(w.get(), "control"),
                count = get_ints<int>(w.get(), "contact_count");
     if (point.size() != wall_names.size()) throw InputError("checkpoint: its walls do not match the case");
@@ -195,6 +202,9 @@ de::SolverState get_de(hid_t f, const std::vector<std::string>& wall_names) {
       x.velocity = velocity[i];
       x.force = force[i];
       x.displacement = displacement[i];
+      x.axis = axis[i];
+      x.half_u = half_u[i];
+      x.half_v = half_v[i];
       x.target_stress = target[i];
       x.area = area[i];
       x.servo_relaxation = relaxation[i];

@@ -105,7 +105,7 @@ class Solver {
 
  private:
   template <Rolling R> void compute_pair_forces();
-  template <Rolling R> void compute_wall_forces();
+  template <Rolling R, bool Finite> void compute_wall_forces();  // Finite: some wall has an extent
   void rebuild_neighbors();
   void update_time_step();
   [[noreturn]] void fail(const std::string& symptom) const;
@@ -125,6 +125,7 @@ class Solver {
 
   bool initialized_ = false;
   bool rolling_ = false;
+  bool finite_walls_ = false;  // some wall has a finite extent (settled in initialize)
   bool needs_rebuild_ = true;
   double skin_ = 0.0;
   double dt_ = 0.0;

@@ -2,6 +2,7 @@
 /// Rigid plane walls: fixed, moving at a prescribed velocity, or servo-controlled to hold a
 /// target normal stress over an area (the pullout box's air bags, a triaxial cell).
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "fedem/core/types.hpp"
@@ -14,7 +15,13 @@ enum class WallControl {
   kServo,     ///< moves along its normal to hold `target_stress`
 };
 
-/// An infinite plane. Particles live on the side its normal points to.
+/// A plane, infinite by default. Particles live on the side its normal points to.
+///
+/// Finite extent (optional): the rectangle |u| ≤ half_u, |v| ≤ half_v centred on `point`, with
+/// u along the in-plane unit `axis` and v along normal × axis (a strip footing, the halves of a
+/// split shear box). A particle whose centre projects outside the rectangle, or lies behind the
+/// plane, does not touch a finite wall (its back and edges are not contact surfaces). A servo
+/// wall with both half-widths finite and area 0 takes the rectangle's area 4 half_u half_v.
 ///
 /// Contact stiffness: a wall takes the particle's radius as its own in Eq. 5 (as YADE's
 /// wall-sphere geometry does), so with equal moduli K_N = E r.
@@ -25,6 +32,11 @@ struct Wall {
   int material = 0;                 ///< id in the MaterialTable (friction 0: frictionless)
   WallControl control = WallControl::kFixed;
   Vec3 velocity = Vec3::Zero();     ///< prescribed velocity (kVelocity), current velocity otherwise [m/s]
+
+  // Finite extent (see above); infinite half-widths = unbounded in that direction.
+  Vec3 axis = Vec3::UnitX();        ///< in-plane unit vector u (used only by a finite wall)
+  double half_u = std::numeric_limits<double>::infinity();  ///< half-width along axis [m]
+  double half_v = std::numeric_limits<double>::infinity();  ///< half-width along normal × axis [m]
 
   // Servo control (kServo). Each step the wall moves along its normal by
   //   Δ = γ (σ_target − σ) A / K_wall,  |Δ| ≤ v_max Δt,
@@ -49,6 +61,13 @@ struct Wall {
   }
   /// Signed distance of a point from the plane, positive on the sample side [m].
   [[nodiscard]] double distance(const Vec3& x) const { return (x - point).dot(normal); }
+  /// Whether either half-width is finite.
+  [[nodiscard]] bool finite() const { return std::isfinite(half_u) || std::isfinite(half_v); }
+  /// Whether the point projects into the rectangle grown by `margin` [m] on every side.
+  [[nodiscard]] bool covers(const Vec3& x, double margin = 0.0) const {
+    const Vec3 d = x - point;
+    return std::abs(d.dot(axis)) <= half_u + margin && std::abs(d.dot(normal.cross(axis))) <= half_v + margin;
+  }
 };
 
 }  // namespace fedem::de

@@ -1,0 +1,178 @@
+// Walls of finite extent (fedem/de/wall.hpp): a particle whose centre projects outside the
+// wall's rectangle does not touch it. Checked against free fall, statics, the neighbour-list
+// skin under in-plane wall motion, and the servo stress of a rigid footing narrower than its bed.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fedem/core/error.hpp"
+#include "fedem/de/solver.hpp"
+#include "verification/de/de_scenes.hpp"
+
+using fedem::Index;
+using fedem::Vec3;
+using namespace fedem::de;
+
+namespace {
+
+constexpr double kR = 1e-3;   // sphere radius [m]
+constexpr double kG = 9.81;   // [m/s²]
+
+/// A horizontal floor at z = 0 of half-widths (half_u, half_v) about the origin, u along x.
+Wall finite_floor(double half_u, double half_v, int material) {
+  Wall w = test::plane("floor", Vec3::Zero(), Vec3::UnitZ(), material);
+  w.axis = Vec3::UnitX();
+  w.half_u = half_u;
+  w.half_v = half_v;
+  return w;
+}
+
+Solver one_sphere_over(const Wall& w, const Vec3& x, double damping) {
+  SolverSettings st;
+  st.local_damping = damping;
+  Solver s(st);
+  s.materials().add(test::grain("sand", 1e7, 0.5));
+  s.add_wall(w);
+  s.particles().add(x, kR, 0, s.materials());
+  s.initialize();
+  return s;
+}
+
+}  // namespace
+
+TEST(FiniteWall, SphereBesideTheRectangleFallsPastIt) {
+  test::use_one_thread_for_small_scene();
+  // Centre 0.3 r beyond the +u edge, within the list margin (the skin, 0.4 r) so the contact
+  // loop itself must leave it out; undamped free fall.
+  Solver s = one_sphere_over(finite_floor(5 * kR, 10 * kR, 0), Vec3(5.3 * kR, 0.0, 0.9 * kR), 0.0);
+  const double z0 = s.particles().position[0].z();
+  s.run(20000);
+  const double t = s.time();
+  // Leapfrog free fall from rest: z0 − g t (t + Δt) / 2 exactly; the wall must exert nothing.
+  EXPECT_NEAR(s.particles().position[0].z(), z0 - 0.5 * kG * t * (t + s.time_step()), 1e-9);
+  EXPECT_EQ(s.walls()[0].contact_count, 0);
+  EXPECT_LT(s.particles().position[0].z(), -10 * kR);
+}
+
+TEST(FiniteWall, SphereInsideTheRectangleIsHeldAtItsWeight) {
+  test::use_one_thread_for_small_scene();
+  Solver s = one_sphere_over(finite_floor(5 * kR, 10 * kR, 0), Vec3(4.5 * kR, 0.0, 0.999 * kR), 0.2);
+  s.run(40000);
+  const auto& p = s.particles();
+  const double weight = p.mass[0] * kG;
+  // At rest on the floor: overlap m g / K_N with K_N = E r (wall.hpp), wall force = weight.
+  EXPECT_NEAR(s.walls()[0].force.z(), -weight, 1e-3 * weight);
+  EXPECT_NEAR(p.position[0].z(), kR - weight / (1e7 * kR), 1e-3 * weight / (1e7 * kR));
+  EXPECT_EQ(s.walls()[0].contact_count, 1);
+}
+
+TEST(FiniteWall, SlidingSphereDropsWhenItsCentreCrossesTheEdge) {
+  test::use_one_thread_for_small_scene();
+  // Frictionless floor: a sphere sliding at 0.05 m/s along +x keeps its height until its
+  // centre passes the edge at x = 5 r, then falls.
+  Solver s;
+  s.materials().add(test::grain("smooth", 1e7, 0.0));
+  s.add_wall(finite_floor(5 * kR, 10 * kR, 0));
+  s.particles().add(Vec3(0.0, 0.0, kR), kR, 0, s.materials());
+  s.initialize();
+  for (int k = 0; k < 5000; ++k) s.step();  // settle the overlap
+  s.particles().velocity[0] = Vec3(0.05, 0.0, 0.0);
+  const double z_rest = s.particles().position[0].z();
+  bool fell_early = false;
+  double x_at_drop = -1.0;
+  while (s.particles().position[0].x() < 8 * kR) {
+    s.step();
+    const Vec3& x = s.particles().position[0];
+    const bool dropped = x.z() < z_rest - 0.02 * kR;
+    if (dropped && x_at_drop < 0.0) x_at_drop = x.x();
+    if (dropped && x.x() < 5 * kR) fell_early = true;
+  }
+  EXPECT_FALSE(fell_early) << "the sphere lost its support before its centre left the rectangle";
+  // Falling 0.02 r from rest at (1 − λ) g = 0.8 g takes 2.3 ms: 0.11 r of travel at 0.05 m/s.
+  EXPECT_GT(x_at_drop, 5 * kR);
+  EXPECT_LT(x_at_drop, 5.2 * kR);
+}
+
+TEST(FiniteWall, WallSlidingInItsPlaneReachesASphereOutsideItsListMargin) {
+  test::use_one_thread_for_small_scene();
+  // No gravity. A wall with normal +x, its rectangle |z − z_c| ≤ r, slides down along −z onto a
+  // sphere it overlaps by 0.01 r in x once it covers it. It starts 4 r away (beyond the skin
+  // of 0.4 r): the lists must pick the sphere up as the wall travels (wall.hpp, solver.cpp).
+  SolverSettings st;
+  st.gravity = Vec3::Zero();
+  Solver s(st);
+  s.materials().add(test::grain("smooth", 1e7, 0.0));
+  Wall w = test::plane("slider", Vec3(-0.99 * kR, 0.0, 5 * kR), Vec3::UnitX(), 0);
+  w.axis = Vec3::UnitZ();
+  w.half_u = kR;
+  w.control = WallControl::kVelocity;
+  w.velocity = Vec3(0.0, 0.0, -0.1);
+  s.add_wall(w);
+  s.particles().add(Vec3::Zero(), kR, 0, s.materials());
+  s.initialize();
+  double first_push_z = 1.0;
+  while (s.walls()[0].point.z() > -2 * kR) {
+    s.step();
+    if (first_push_z > 0.5 && s.particles().velocity[0].x() > 0.0) first_push_z = s.walls()[0].point.z();
+  }
+  // The rectangle covers the sphere's centre (at z = 0) once its centre is below z = r.
+  ASSERT_LT(first_push_z, 0.5) << "the sliding wall never touched the sphere";
+  EXPECT_LE(first_push_z, kR);
+  EXPECT_GT(first_push_z, kR - 2.5 * 0.1 * s.time_step());  // within two steps of the edge
+  EXPECT_GT(s.particles().velocity[0].x(), 0.0);
+}
+
+TEST(FiniteWall, ServoFootingTakesItsRectangleAreaAndHoldsItsStress) {
+  test::use_one_thread_for_small_scene();
+  // A 300-sphere bed in a 36 mm box; a rough footing of 12 mm × 36 mm (half-widths 6, 18 mm)
+  // over the middle, servo-held at 20 kPa with area 0 given: it must take A = 4.32e-4 m² and
+  // carry σ A, and every sphere it touches must lie under it.
+  constexpr double side = 0.036;
+  Solver s;
+  const int sand = s.materials().add(test::grain("sand", 1e7, 0.54, 0.1, 0.05, 0.1));
+  const int smooth = s.materials().add(test::grain("smooth", 1e7, 0.0));
+  test::add_open_box(s, side, side, sand, smooth);
+  test::add_lattice_bed(s, 300, side, side, 0.0025, 0.0035, sand, 42);
+  s.initialize();
+  for (long k = 0; k < 80 && !(k > 10 && s.unbalanced_force_ratio() < 0.01); ++k) s.run(500);
+  double top = 0.0;
+  for (Index i = 0; i < s.particles().size(); ++i)
+    top = std::max(top, s.particles().position[static_cast<std::size_t>(i)].z() + s.particles().radius[static_cast<std::size_t>(i)]);
+  Wall f = test::plane("footing", Vec3(side / 2, side / 2, top + 0.0005), -Vec3::UnitZ(), sand);
+  f.axis = Vec3::UnitX();
+  f.half_u = 0.006;
+  f.half_v = side / 2;
+  f.control = WallControl::kServo;
+  f.target_stress = 20e3;
+  f.max_speed = 0.05;
+  const Index id = s.add_wall(f);
+  s.initialize();
+  const Wall& w = s.walls()[static_cast<std::size_t>(id)];
+  EXPECT_DOUBLE_EQ(w.area, 4.0 * 0.006 * side / 2);
+  long steps = 0;
+  while (steps < 60000 && !(w.contact_count > 0 && w.stress_error() < 0.005)) {
+    s.run(100);
+    steps += 100;
+  }
+  ASSERT_GT(w.contact_count, 0);
+  EXPECT_LT(w.stress_error(), 0.01);
+  EXPECT_NEAR(w.force.z(), 20e3 * w.area, 0.01 * 20e3 * w.area);  // the bed pushes up on it
+  const ContactList& wc = s.wall_contacts();
+  for (Index c = 0; c < wc.size(); ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    if (wc.b[k] != id || wc.normal_stiffness[k] <= 0.0) continue;
+    const Vec3& x = s.particles().position[static_cast<std::size_t>(wc.a[k])];
+    EXPECT_LE(std::abs(x.x() - side / 2), 0.006) << "a sphere outside the footing touches it";
+  }
+}
+
+TEST(FiniteWall, BadExtentIsRejected) {
+  Solver s;
+  s.materials().add(test::grain("sand", 1e7, 0.5));
+  Wall w = finite_floor(1e-3, 1e-3, 0);
+  w.axis = Vec3::UnitZ();  // along the normal: not in the plane
+  s.add_wall(w);
+  s.particles().add(Vec3(0.0, 0.0, 2 * kR), kR, 0, s.materials());
+  EXPECT_THROW(s.initialize(), fedem::InputError);
+}
