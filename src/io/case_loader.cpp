@@ -19,6 +19,7 @@
 #include "fedem/io/sample_hdf5.hpp"
 #include "fedem/io/sample_text.hpp"
 #include "fedem/scene/sample_generator.hpp"
+#include "fedem/scene/sample_preparation.hpp"
 
 namespace fedem::io {
 namespace {
@@ -287,6 +288,45 @@ void require_unit(const YAML::Node& n, const std::string& path, const Reporter& 
   if (std::abs(vec(n).norm() - 1.0) > 1e-9) rep.fail(n, path, "must be a unit vector");
 }
 
+/// The pack, deposit and sieve keys of sample.generate (checked: a distribution pack and
+/// deposit can draw from, a valid sieve curve).
+void read_dense_generation(const YAML::Node& g, scene::SampleGeneration& gen, const Reporter& rep) {
+  const YAML::Node p = g["pack"];
+  gen.pack.target_porosity = p["target_porosity"].as<double>();
+  gen.pack.measurement_margin = p["measurement_margin"].as<double>();
+  gen.pack.jamming_stress = p["jamming_stress"].as<double>();
+  gen.pack.growth_rate = p["growth_rate"].as<double>();
+  gen.pack.initial_friction_factor = p["initial_friction_factor"].as<double>();
+  gen.pack.friction_reduction = p["friction_reduction"].as<double>();
+  gen.pack.equilibrium_tolerance = p["equilibrium_tolerance"].as<double>();
+  gen.pack.max_steps = p["max_steps"].as<long>();
+  const YAML::Node d = g["deposit"];
+  gen.deposit.layers = d["layers"].as<int>();
+  gen.deposit.layer_thickness = d["layer_thickness"].as<double>();
+  gen.deposit.expected_porosity = d["expected_porosity"].as<double>();
+  gen.deposit.cloud_solid_fraction = d["cloud_solid_fraction"].as<double>();
+  gen.deposit.equilibrium_tolerance = d["equilibrium_tolerance"].as<double>();
+  gen.deposit.max_steps_per_layer = d["max_steps_per_layer"].as<long>();
+  gen.upscaling = g["upscaling"].as<double>();
+  if (const YAML::Node sv = g["sieve"])
+    for (std::size_t i = 0; i < sv.size(); ++i) gen.sieve.push_back({sv[i]["size"].as<double>(), sv[i]["passing"].as<double>()});
+  if (gen.distribution == scene::RadiusDistribution::kSieve && gen.sieve.size() < 2)
+    rep.fail(g, "sample.generate.sieve", "distribution: sieve needs a sieve curve of at least two points");
+  if (gen.method == scene::PackingMethod::kLattice) {
+    if (gen.distribution == scene::RadiusDistribution::kSieve)
+      rep.fail(g["distribution"], "sample.generate.distribution", "method lattice draws uniform or normal radii");
+    return;
+  }
+  if (gen.distribution == scene::RadiusDistribution::kUniform)
+    rep.fail(g["distribution"] ? g["distribution"] : g, "sample.generate.distribution",
+             "method " + g["method"].as<std::string>() + " needs distribution normal or sieve");
+  try {
+    (void)scene::diameter_distribution(gen);
+  } catch (const InputError& e) {
+    rep.fail(g["sieve"] ? g["sieve"] : g, "sample.generate.sieve", e.what());
+  }
+}
+
 long count_text_lines(const std::string& file, const YAML::Node& node, const std::string& path, const Reporter& rep) {
   std::ifstream in(file);
   if (!in) rep.fail(node, path, "cannot open sample file '" + file + "'");
@@ -362,15 +402,23 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       gen.box_max = vec(g["box_max"]);
       if (!(gen.box_max.array() > gen.box_min.array()).all())
         rep.fail(g["box_max"], "sample.generate.box_max", "must exceed box_min in every component");
-      gen.distribution = g["distribution"].as<std::string>() == "normal" ? scene::RadiusDistribution::kNormal
-                                                                         : scene::RadiusDistribution::kUniform;
+      const std::string dist = g["distribution"].as<std::string>();
+      gen.distribution = dist == "normal"  ? scene::RadiusDistribution::kNormal
+                         : dist == "sieve" ? scene::RadiusDistribution::kSieve
+                                           : scene::RadiusDistribution::kUniform;
+      const std::string method = g["method"].as<std::string>();
+      gen.method = method == "pack"      ? scene::PackingMethod::kPack
+                   : method == "deposit" ? scene::PackingMethod::kDeposit
+                                         : scene::PackingMethod::kLattice;
       gen.mean_radius = g["mean_radius"].as<double>();
       gen.radius_spread = g["radius_spread"].as<double>();
       gen.lattice_gap = g["lattice_gap"].as<double>();
       gen.seed = g["seed"].as<long>();
       if (scene::smallest_radius(gen) <= 0.0)
         rep.fail(g["radius_spread"], "sample.generate.radius_spread", "leaves radii <= 0 (the spread must be below the mean radius)");
-      spec.particle_count_hint = scene::lattice_particle_count(gen);
+      read_dense_generation(g, gen, rep);
+      spec.particle_count_hint = gen.method == scene::PackingMethod::kLattice ? scene::lattice_particle_count(gen)
+                                                                                : scene::prepared_particle_count(gen);
       if (spec.particle_count_hint == 0)
         rep.fail(g, "sample.generate", "the box is too small for one particle of the largest radius");
       spec.source = scene::SampleSource::kGenerate;

@@ -101,15 +101,44 @@ std::vector<KeySpec> build_schema() {
   s.push_back(section("sample.generate", O, "sample generation (source: generate)"));
   s.push_back(vec3("sample.generate.box_min", R, "", "m", "lower corner of the region filled"));
   s.push_back(vec3("sample.generate.box_max", R, "", "m", "upper corner of the region filled"));
-  s.push_back(choice("sample.generate.method", D, "lattice", "lattice",
+  s.push_back(choice("sample.generate.method", D, "lattice", "lattice|pack|deposit",
                      "lattice: one sphere per cell of a cubic lattice with spacing 2 r_max (1 + lattice_gap), "
-                     "placed loose for a settling stage"));
-  s.push_back(choice("sample.generate.distribution", D, "uniform", "uniform|normal", "radius distribution"));
+                     "placed loose for a settling stage; pack: radius expansion to a target porosity in smooth walls "
+                     "around the box, no gravity (sample.generate.pack, fedem/de/packing.hpp); deposit: layers "
+                     "rained under gravity onto the box floor (sample.generate.deposit, fedem/de/deposition.hpp)"));
+  s.push_back(choice("sample.generate.distribution", D, "uniform", "uniform|normal|sieve",
+                     "radius distribution (pack and deposit: normal or sieve)"));
   s.push_back(positive("sample.generate.mean_radius", R, "", "m", "mean particle radius"));
   s.push_back(nonnegative("sample.generate.radius_spread", D, "0", "m",
                           "uniform: half width of the radius range; normal: standard deviation, truncated at 2 σ"));
   s.push_back(nonnegative("sample.generate.lattice_gap", D, "0.05", "-", "relative gap between lattice neighbours"));
   s.push_back(integer("sample.generate.seed", D, "1", 0, 9.0e15, "random seed of radii and jitter"));
+  s.push_back(list("sample.generate.sieve", O, "sieve curve (distribution: sieve), sizes increasing, 0 % to 100 %"));
+  s.push_back(positive("sample.generate.sieve[].size", R, "", "m", "sieve size (before up-scaling)"));
+  s.push_back(real("sample.generate.sieve[].passing", R, "", "%", 0.0, 100.0, false, false, "cumulative percent passing by mass"));
+  s.push_back(positive("sample.generate.upscaling", D, "1", "-", "sieve sizes × this (the paper: 15 or 20)"));
+  s.push_back(section("sample.generate.pack", D, "method: pack (fedem/de/packing.hpp)"));
+  s.push_back(real("sample.generate.pack.target_porosity", D, "0.39", "-", 0.0, 1.0, true, true,
+                   "porosity to reach (the pullout sand: 0.39); the radii fill (1 − n) of the box"));
+  s.push_back(nonnegative("sample.generate.pack.measurement_margin", D, "0", "m",
+                          "porosity measured in the box shrunk by this on every side"));
+  s.push_back(positive("sample.generate.pack.jamming_stress", D, "5000", "Pa", "mean wall stress at which growth stops"));
+  s.push_back(positive("sample.generate.pack.growth_rate", D, "5e-5", "-", "largest relative radius growth per step"));
+  s.push_back(real("sample.generate.pack.initial_friction_factor", D, "1", "-", 0.0, 1.0, false, false,
+                   "particle friction during compaction over the material's (lower: denser)"));
+  s.push_back(real("sample.generate.pack.friction_reduction", D, "0.5", "-", 0.0, 1.0, true, true,
+                   "friction factor applied each time the growth jams above the target"));
+  s.push_back(positive("sample.generate.pack.equilibrium_tolerance", D, "0.01", "-", "unbalanced-force ratio of the relaxed sample"));
+  s.push_back(integer("sample.generate.pack.max_steps", D, "2000000", 1, 1e15, "limit on growth plus relaxation steps"));
+  s.push_back(section("sample.generate.deposit", D, "method: deposit (fedem/de/deposition.hpp); box_max.z caps the clouds"));
+  s.push_back(integer("sample.generate.deposit.layers", D, "1", 1, 1e6, "number of layers"));
+  s.push_back(positive("sample.generate.deposit.layer_thickness", D, "0.025", "m", "settled thickness per layer (the footing sand: 25 mm)"));
+  s.push_back(real("sample.generate.deposit.expected_porosity", D, "0.4", "-", 0.0, 1.0, true, true,
+                   "porosity used to size each layer's solid volume"));
+  s.push_back(real("sample.generate.deposit.cloud_solid_fraction", D, "0.25", "-", 0.0, 0.6, true, false,
+                   "solid fraction of the released cloud"));
+  s.push_back(positive("sample.generate.deposit.equilibrium_tolerance", D, "0.01", "-", "unbalanced-force ratio of a settled layer"));
+  s.push_back(integer("sample.generate.deposit.max_steps_per_layer", D, "1000000", 1, 1e15, "step limit per layer"));
   // ---- walls --------------------------------------------------------------------------------
   s.push_back(section("box", O, "six fixed, inward-facing walls x_min, x_max, y_min, y_max, z_min, z_max "
                                 "(servo area: the face area)"));

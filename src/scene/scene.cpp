@@ -5,6 +5,7 @@
 
 #include "fedem/core/error.hpp"
 #include "fedem/scene/sample_generator.hpp"
+#include "fedem/scene/sample_preparation.hpp"
 
 namespace fedem::scene {
 
@@ -25,7 +26,10 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
       de_->add_wall(copy);
     }
     const SampleSpec& sample = *c.sample;
-    if (sample.source == SampleSource::kGenerate) {
+    if (sample.source == SampleSource::kGenerate && sample.generate->method != PackingMethod::kLattice) {
+      preparation_ = prepare_dense_sample(*sample.generate, *c.materials.particle, c.run, particle, de_->materials(),
+                                          de_->particles());
+    } else if (sample.source == SampleSource::kGenerate) {
       generate_lattice_sample(*sample.generate, particle, de_->materials(), de_->particles());
     } else {
       if (sample.positions.empty() || sample.positions.size() != sample.radii.size())

@@ -44,8 +44,36 @@ struct Materials {
 };
 
 enum class SampleSource { kGenerate, kText, kHdf5 };
-enum class PackingMethod { kLattice };
-enum class RadiusDistribution { kUniform, kNormal };
+enum class PackingMethod { kLattice, kPack, kDeposit };
+enum class RadiusDistribution { kUniform, kNormal, kSieve };
+
+/// One point of a sieve curve (`sample.generate.sieve[]`).
+struct SievePoint {
+  double size = 0.0;     ///< sieve size [m] (before up-scaling)
+  double passing = 0.0;  ///< cumulative percent passing by mass [%]
+};
+
+/// Radius expansion to a target porosity (`sample.generate.pack:`, de::PackingSettings).
+struct PackGeneration {
+  double target_porosity = 0.39;        ///< [-]
+  double measurement_margin = 0.0;      ///< porosity region = box shrunk by this [m]
+  double jamming_stress = 5e3;          ///< mean wall stress at which growth stops [Pa]
+  double growth_rate = 5e-5;            ///< largest relative radius growth per step [-]
+  double initial_friction_factor = 1.0; ///< friction during growth over the material's [-]
+  double friction_reduction = 0.5;      ///< friction factor applied at each jam [-]
+  double equilibrium_tolerance = 0.01;  ///< unbalanced-force ratio of the relaxed sample
+  long max_steps = 2'000'000;
+};
+
+/// Gravitational deposition in layers (`sample.generate.deposit:`, de::DepositionSettings).
+struct DepositGeneration {
+  int layers = 1;
+  double layer_thickness = 0.025;      ///< [m]
+  double expected_porosity = 0.40;     ///< sizes each layer's solid volume [-]
+  double cloud_solid_fraction = 0.25;  ///< of the released cloud [-]
+  double equilibrium_tolerance = 0.01;
+  long max_steps_per_layer = 1'000'000;
+};
 
 /// A generated sample (`sample.generate:`).
 struct SampleGeneration {
@@ -57,6 +85,10 @@ struct SampleGeneration {
   double radius_spread = 0.0;   ///< uniform: half width; normal: standard deviation [m]
   double lattice_gap = 0.05;    ///< lattice spacing = 2 r_max (1 + gap)
   long seed = 1;
+  std::vector<SievePoint> sieve;  ///< distribution: sieve
+  double upscaling = 1.0;         ///< sieve sizes × this
+  PackGeneration pack;            ///< method: pack
+  DepositGeneration deposit;      ///< method: deposit
 };
 
 /// Where the particles come from (`sample:`).

@@ -3,12 +3,14 @@
 /// without a sample has no DE solver, a case without a mesh no FE solver and no interface
 /// facets. Also measures the time series the case asked for.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fedem/de/solver.hpp"
 #include "fedem/fe/relaxation_solver.hpp"
 #include "fedem/scene/case_description.hpp"
+#include "fedem/scene/sample_preparation.hpp"
 
 namespace fedem::scene {
 
@@ -27,6 +29,8 @@ class Scene {
   fe::RelaxationSolver& fe() { return *fe_; }
   [[nodiscard]] const fe::RelaxationSolver& fe() const { return *fe_; }
   [[nodiscard]] const CaseDescription& description() const { return *c_; }
+  /// How a packed or deposited sample's preparation ended (absent for other samples).
+  [[nodiscard]] const std::optional<SamplePreparationReport>& sample_preparation() const { return preparation_; }
 
   /// Apply a stage's boundary actions (wall controls, clamp and prescribed motions).
   void start_stage(const StageSpec& stage);
@@ -66,6 +70,7 @@ class Scene {
   std::vector<SeriesInfo> series_;
   std::vector<Column> columns_;
   std::vector<Vec3> initial_positions_;
+  std::optional<SamplePreparationReport> preparation_;
 };
 
 }  // namespace fedem::scene

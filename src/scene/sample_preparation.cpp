@@ -1,0 +1,122 @@
+#include "fedem/scene/sample_preparation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "fedem/core/error.hpp"
+#include "fedem/de/deposition.hpp"
+#include "fedem/de/packing.hpp"
+#include "fedem/de/paper_materials.hpp"
+#include "fedem/de/solver.hpp"
+
+namespace fedem::scene {
+namespace {
+
+de::Box box_of(const SampleGeneration& g) { return de::Box{g.box_min, g.box_max}; }
+
+double volume(const SampleGeneration& g) { return (g.box_max - g.box_min).prod(); }
+
+/// Solid volume the generation aims at [m³].
+double solid_volume(const SampleGeneration& g) {
+  if (g.method == PackingMethod::kPack) return (1.0 - g.pack.target_porosity) * volume(g);
+  const Vec3 e = g.box_max - g.box_min;
+  return (1.0 - g.deposit.expected_porosity) * e.x() * e.y() * g.deposit.layer_thickness * g.deposit.layers;
+}
+
+de::SolverSettings preparation_settings(const RunSettings& run) {
+  de::SolverSettings s;
+  s.gravity = run.gravity;
+  s.local_damping = run.local_damping;
+  s.time_step = run.time_step;
+  s.time_step_safety = run.time_step_safety;
+  s.skin = run.skin;
+  return s;
+}
+
+}  // namespace
+
+de::SizeDistribution diameter_distribution(const SampleGeneration& g) {
+  switch (g.distribution) {
+    case RadiusDistribution::kNormal: {
+      const double mean = 2.0 * g.mean_radius, sd = 2.0 * g.radius_spread;
+      if (sd == 0.0) return de::SizeDistribution::truncated_normal(mean, 0.0, 0.5 * mean, 1.5 * mean);
+      return de::SizeDistribution::truncated_normal(mean, sd, mean - 2.0 * sd, mean + 2.0 * sd);
+    }
+    case RadiusDistribution::kSieve: {
+      std::vector<double> sizes, passing;
+      for (const SievePoint& p : g.sieve) {
+        sizes.push_back(p.size);
+        passing.push_back(p.passing);
+      }
+      return de::SizeDistribution::sieve_curve(sizes, passing, g.upscaling, de::SieveBasis::kMass);
+    }
+    case RadiusDistribution::kUniform: break;
+  }
+  throw InputError("sample.generate.distribution: pack and deposit need a normal or sieve distribution");
+}
+
+long prepared_particle_count(const SampleGeneration& g) {
+  const double n = solid_volume(g) / diameter_distribution(g).mean_volume();
+  return n > 0x1.0p62 ? (1L << 62) : static_cast<long>(std::ceil(n));
+}
+
+SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de::Material& particle, const RunSettings& run,
+                                             int material_id, const de::MaterialTable& materials,
+                                             de::ParticleSet& particles) {
+  FEDEM_VERIFY(g.method == PackingMethod::kPack || g.method == PackingMethod::kDeposit,
+               "prepare_dense_sample: method must be pack or deposit");
+  const de::SizeDistribution sizes = diameter_distribution(g);
+  de::Solver prep(preparation_settings(run));
+  const int grain = prep.materials().add(particle);
+  const int wall = prep.materials().add(de::smooth_wall(particle));
+  SamplePreparationReport rep;
+  rep.method = g.method;
+  if (g.method == PackingMethod::kPack) {
+    const PackGeneration& p = g.pack;
+    std::vector<double> radii = sizes.sample_volume(solid_volume(g), static_cast<std::uint64_t>(g.seed));
+    for (double& d : radii) d *= 0.5;
+    de::PackingSettings ps;
+    ps.target_porosity = p.target_porosity;
+    ps.measurement_margin = p.measurement_margin;
+    ps.seed = static_cast<std::uint64_t>(g.seed);
+    ps.growth_rate = p.growth_rate;
+    ps.jamming_stress = p.jamming_stress;
+    ps.initial_friction_factor = p.initial_friction_factor;
+    ps.friction_reduction = p.friction_reduction;
+    ps.equilibrium_tolerance = p.equilibrium_tolerance;
+    ps.max_steps = p.max_steps;
+    const de::PackingReport r = de::pack_box(prep, box_of(g), radii, grain, wall, ps);
+    rep.porosity = r.porosity;
+    rep.unbalanced_force_ratio = r.unbalanced_force_ratio;
+    rep.steps = r.growth_steps + r.relaxation_steps;
+    rep.converged = r.converged;
+    rep.message = r.message;
+  } else {
+    const DepositGeneration& d = g.deposit;
+    de::DepositionSettings ds;
+    ds.layer_thickness = d.layer_thickness;
+    ds.expected_porosity = d.expected_porosity;
+    ds.cloud_solid_fraction = d.cloud_solid_fraction;
+    ds.seed = static_cast<std::uint64_t>(g.seed);
+    ds.equilibrium_tolerance = d.equilibrium_tolerance;
+    ds.max_steps_per_layer = d.max_steps_per_layer;
+    const de::DepositionReport r = de::deposit_layers(prep, box_of(g), sizes, grain, wall, d.layers, ds);
+    rep.converged = r.converged;
+    if (!r.layers.empty()) {
+      const de::LayerReport& last = r.layers.back();
+      rep.porosity = last.bed_porosity;
+      rep.surface = last.surface;
+      rep.unbalanced_force_ratio = last.unbalanced_force_ratio;
+    }
+    for (const de::LayerReport& l : r.layers) rep.steps += l.steps;
+    if (!rep.converged) rep.message = "a deposited layer did not settle within max_steps_per_layer";
+  }
+  const de::ParticleSet& ps = prep.particles();
+  particles.reserve(particles.size() + ps.size());
+  for (Index i = 0; i < ps.size(); ++i)
+    particles.add(ps.position[static_cast<std::size_t>(i)], ps.radius[static_cast<std::size_t>(i)], material_id, materials);
+  return rep;
+}
+
+}  // namespace fedem::scene
