@@ -75,6 +75,7 @@ endif()
 if(FEDEM_BUILD_APPS AND FEDEM_WITH_IO)
   find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
   add_subdirectory(apps/fedem-run)
+  add_subdirectory(apps/fedem-reference)
 endif()
 
 # ---- Tests and benchmarks (only when fedem is the top-level project) -----------------------

@@ -107,7 +107,14 @@ class ProgressPrinter {
   long first_steps_ = -1;
 };
 
-void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<scene::StageResult>& stages) {
+/// "ok" / "EXCEEDED" against the reference's tolerance, "-" without one.
+std::string tolerance_verdict(const scene::ReferenceSpec& ref, const scene::ReferenceError& e) {
+  if (!(ref.tolerance > 0.0)) return "-";
+  return scene::within_tolerance(ref, e) ? "ok" : "EXCEEDED";
+}
+
+void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<scene::StageResult>& stages,
+                   const std::vector<scene::ReferenceSpec>& refs) {
   o << "\n---- summary ----\n" << std::setprecision(4);
   o << "wall time        " << s.wall_seconds << " s\n"
     << "CPU time         " << s.cpu_seconds << " s\n"
@@ -120,14 +127,20 @@ void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<s
     o << "  " << std::left << std::setw(16) << r.name << std::right << (r.converged ? " converged    " : " NOT converged")
       << "  " << r.steps << " steps (" << r.reason << ")\n";
   if (!s.errors.empty()) {
-    o << "reference          points     RMS abs     max abs     RMS rel     max rel\n";
-    for (const scene::ReferenceError& e : s.errors)
+    o << "reference          points     RMS abs     max abs     RMS rel     max rel  tolerance\n";
+    for (std::size_t k = 0; k < s.errors.size(); ++k) {
+      const scene::ReferenceError& e = s.errors[k];
       o << std::left << std::setw(18) << e.name << std::right << std::setw(7) << e.points << std::setw(12) << e.rms_abs
-        << std::setw(12) << e.max_abs << std::setw(12) << e.rms_rel << std::setw(12) << e.max_rel << "\n";
+        << std::setw(12) << e.max_abs << std::setw(12) << e.rms_rel << std::setw(12) << e.max_rel << "  ";
+      if (refs[k].tolerance > 0.0)
+        o << scene::tolerance_measure_name(refs[k].tolerance_measure) << " <= " << refs[k].tolerance << ": ";
+      o << tolerance_verdict(refs[k], e) << "\n";
+    }
   }
 }
 
-void write_summary_json(const std::string& path, const io::RunSummary& s, const std::vector<scene::StageResult>& stages) {
+void write_summary_json(const std::string& path, const io::RunSummary& s, const std::vector<scene::StageResult>& stages,
+                        const std::vector<scene::ReferenceSpec>& refs) {
   std::ofstream o(path);
   if (!o) throw Error("cannot write the summary " + path);
   o << "{\n  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n  \"cpu_seconds\": " << json_number(s.cpu_seconds)
@@ -144,7 +157,10 @@ void write_summary_json(const std::string& path, const io::RunSummary& s, const 
     const scene::ReferenceError& e = s.errors[k];
     o << (k ? "," : "") << "\n    \"" << json_escape(e.name) << "\": {\"points\": " << e.points
       << ", \"rms_abs\": " << json_number(e.rms_abs) << ", \"max_abs\": " << json_number(e.max_abs)
-      << ", \"rms_rel\": " << json_number(e.rms_rel) << ", \"max_rel\": " << json_number(e.max_rel) << "}";
+      << ", \"rms_rel\": " << json_number(e.rms_rel) << ", \"max_rel\": " << json_number(e.max_rel)
+      << ", \"tolerance\": " << json_number(refs[k].tolerance) << ", \"tolerance_measure\": \""
+      << scene::tolerance_measure_name(refs[k].tolerance_measure) << "\", \"within_tolerance\": "
+      << (scene::within_tolerance(refs[k], e) ? "true" : "false") << "}";
   }
   o << "\n  }\n}\n";
 }
@@ -174,7 +190,8 @@ int run_case_main(int argc, char** argv) {
       ("overwrite", "replace an existing output file")
       ("summary", po::value<std::string>(&summary_path), "write the summary as JSON to FILE")
       ("quiet,q", "no progress or summary on screen")
-      ("schema-markdown", "print the case reference (Markdown) generated from the schema and exit");
+      ("schema-markdown", "print the case reference (Markdown) generated from the schema and exit")
+      ("list-references", "print the case's reference curves (name, file, x, y; tab separated) and exit");
   po::options_description hidden;
   hidden.add_options()("case", po::value<std::string>(), "case file")
       ("test-interrupt-at-step", po::value<long>(&interrupt_at), "act as if interrupted after this many steps (tests)");
@@ -220,13 +237,17 @@ int run_case_main(int argc, char** argv) {
   try {
     // Checks that need no work come first: nothing is read or written before they pass.
     const std::string checkpoint = io::checkpoint_path(output);
-    if (!vm.count("check")) {
+    if (!vm.count("check") && !vm.count("list-references")) {
       if (resume && !std::filesystem::exists(checkpoint))
         throw InputError(output + ": no checkpoint (" + checkpoint + ") to resume from");
       if (!resume && !overwrite && std::filesystem::exists(output))
         throw InputError(output + ": the output file exists (use --overwrite to replace it, or --resume)");
     }
     scene::CaseDescription c = io::load_case(case_path, sets);
+    if (vm.count("list-references")) {
+      for (const scene::ReferenceSpec& r : c.references) std::cout << r.name << '\t' << r.file << '\t' << r.x << '\t' << r.y << '\n';
+      return kExitOk;
+    }
     io::check_memory(c, io::machine_memory_bytes());
     if (vm.count("check")) {
       if (!quiet)
@@ -279,8 +300,8 @@ int run_case_main(int argc, char** argv) {
       s.errors.push_back(scene::reference_error(r, writer->series(r.x), writer->series(r.y)));
     writer->write_summary(s);
     std::filesystem::remove(checkpoint);
-    if (!quiet) print_summary(std::cout, s, runner.state().results);
-    if (!summary_path.empty()) write_summary_json(summary_path, s, runner.state().results);
+    if (!quiet) print_summary(std::cout, s, runner.state().results, c.references);
+    if (!summary_path.empty()) write_summary_json(summary_path, s, runner.state().results, c.references);
     for (std::size_t k = 0; k < runner.state().results.size(); ++k)
       if (!runner.state().results[k].converged && c.stages[k].fatal) {
         std::cerr << "fedem-run: stage '" << c.stages[k].name << "' did not converge and is marked fatal\n";

@@ -18,6 +18,7 @@
 #include "fedem/de/material.hpp"
 #include "fedem/io/sample_hdf5.hpp"
 #include "fedem/io/sample_text.hpp"
+#include "fedem/scene/reference_error.hpp"
 #include "fedem/scene/sample_generator.hpp"
 #include "fedem/scene/sample_preparation.hpp"
 
@@ -658,6 +659,8 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       r.x = check_series(rf[i]["x"], p + ".x");
       r.y = check_series(rf[i]["y"], p + ".y");
       read_reference(r, rf[i]["file"], p + ".file", rep);
+      r.tolerance = rf[i]["tolerance"].as<double>();
+      r.tolerance_measure = scene::tolerance_measure(rf[i]["tolerance_measure"].as<std::string>());
       c.references.push_back(std::move(r));
     }
   }

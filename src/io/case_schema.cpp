@@ -243,6 +243,10 @@ std::vector<KeySpec> build_schema() {
   s.push_back(text("references[].file", R, "", "CSV file (x,y per line; '#' comment lines say where the points came from)"));
   s.push_back(text("references[].x", R, "", "recorded series the reference x is compared on"));
   s.push_back(text("references[].y", R, "", "recorded series compared with the reference y"));
+  s.push_back(nonnegative("references[].tolerance", D, "0", "-",
+                          "largest error allowed (measured by tolerance_measure; unit of y for *_abs); 0 = reported, not checked"));
+  s.push_back(choice("references[].tolerance_measure", D, "max_rel", "max_rel|rms_rel|max_abs|rms_abs",
+                     "error measure the tolerance applies to (summary JSON: within_tolerance)"));
   return s;
 }
 
@@ -329,6 +333,8 @@ std::string schema_markdown() {
        "| `fe_residual` | - | fe |\n"
        "| `clamp_displacement` | m | fe with the clamp node set (along the clamp direction) |\n"
        "| `clamp_force` | N | fe with the clamp node set (reaction along the clamp direction) |\n"
+       "| `clamp_strain` | - | fe geogrid with the clamp node set (clamp displacement / fe.geogrid.length) |\n"
+       "| `clamp_force_per_width` | N/m | fe geogrid with the clamp node set (clamp force / fe.geogrid.width) |\n"
        "| `set_<name>_force_x`, `_y`, `_z` | N | fe, for every fixed and prescribed set (reaction) |\n";
   return o.str();
 }

@@ -25,6 +25,11 @@ std::vector<SeriesInfo> available_series(const CaseDescription& c) {
     if (clamp) {
       s.push_back({"clamp_displacement", "m", "clamp displacement along the pull direction"});
       s.push_back({"clamp_force", "N", "clamp reaction along the pull direction"});
+      if (c.mesh->source == MeshSource::kGeogrid) {
+        // The tensile index test's measures (a generated grid knows its length and width).
+        s.push_back({"clamp_strain", "-", "clamp displacement / geogrid length (nominal strain)"});
+        s.push_back({"clamp_force_per_width", "N/m", "clamp reaction / geogrid width (force per unit width)"});
+      }
     }
     std::set<std::string> sets;
     std::vector<std::string> ordered;

@@ -90,6 +90,8 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
     else if (n == "fe_residual") col.quantity = Quantity::kFeResidual;
     else if (n == "clamp_displacement") col.quantity = Quantity::kClampDisplacement;
     else if (n == "clamp_force") col.quantity = Quantity::kClampForce;
+    else if (n == "clamp_strain") col.quantity = Quantity::kClampStrain;
+    else if (n == "clamp_force_per_width") col.quantity = Quantity::kClampForcePerWidth;
     else if (n.starts_with("wall_")) {
       for (std::size_t w = 0; w < c.walls.size(); ++w) {
         if (n == "wall_" + c.walls[w].wall.name + "_stress") col = {Quantity::kWallStress, static_cast<int>(w)};
@@ -168,6 +170,12 @@ void Scene::measure(int stage, std::vector<double>& row) const {
       case Quantity::kFeResidual: v = fe_->residual_ratio(); break;
       case Quantity::kClampDisplacement: v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_); break;
       case Quantity::kClampForce: v = fe_->reaction(clamp_group_).dot(clamp_direction_); break;
+      case Quantity::kClampStrain:
+        v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.length;
+        break;
+      case Quantity::kClampForcePerWidth:
+        v = fe_->reaction(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.width;
+        break;
       case Quantity::kSetForce: v = fe_->reaction(col.index)[col.component]; break;
     }
     row[k] = v;

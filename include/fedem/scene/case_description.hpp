@@ -208,6 +208,9 @@ struct OutputSpec {
   std::vector<ProfileSpec> profiles;
 };
 
+/// Which error measure a reference's tolerance bounds (fedem/scene/reference_error.hpp).
+enum class ToleranceMeasure { kMaxRel, kRmsRel, kMaxAbs, kRmsAbs };
+
 /// A reference curve: a CSV of (x, y) points compared with two recorded series.
 struct ReferenceSpec {
   std::string name;
@@ -215,6 +218,8 @@ struct ReferenceSpec {
   std::string x;     ///< series name for x
   std::string y;     ///< series name for y
   std::vector<double> x_points, y_points;  ///< the curve, read at load
+  double tolerance = 0.0;  ///< largest allowed error (0: reported only); unit of y for the *_abs measures
+  ToleranceMeasure tolerance_measure = ToleranceMeasure::kMaxRel;
 };
 
 struct CaseDescription {

@@ -55,7 +55,7 @@ class Scene {
 
  private:
   enum class Quantity { kTime, kStage, kSteps, kUnbalanced, kKinetic, kWallStress, kWallPosition, kFeResidual,
-                        kClampDisplacement, kClampForce, kSetForce };
+                        kClampDisplacement, kClampForce, kClampStrain, kClampForcePerWidth, kSetForce };
   struct Column {
     Quantity quantity;
     int index = 0;      // wall or constraint group

@@ -1,0 +1,54 @@
+#pragma once
+/// Read-only access to a fedem-run output file (layout: fedem/io/hdf5_writer.hpp): the recorded
+/// series, the root attributes (case and build information), the stage table and the summary.
+/// Used by tools that post-process a run in C++ (reference curves, apps/fedem-reference).
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fedem::io {
+
+/// One recorded time series.
+struct OutputSeries {
+  std::string name;
+  std::string units;
+  std::string meaning;
+  std::vector<double> values;
+};
+
+class OutputFile {
+ public:
+  /// Opens `path`; throws InputError naming it if it is missing or not a fedem output
+  /// (root attribute format = "fedem-output").
+  explicit OutputFile(const std::string& path);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  [[nodiscard]] const std::string& path() const { return path_; }
+  /// Names of the recorded series (alphabetical, as HDF5 lists them).
+  [[nodiscard]] std::vector<std::string> series_names() const;
+  /// A recorded series; throws InputError naming the file, the series and the ones present.
+  [[nodiscard]] OutputSeries series(const std::string& name) const;
+  /// Root string attribute (case_file, case_text, case_effective, fedem_version, build_type,
+  /// compiler); "" if absent.
+  [[nodiscard]] std::string attribute(const std::string& name) const;
+  /// Number of finished stages in /stages.
+  [[nodiscard]] long stage_count() const;
+  /// True if the run wrote its summary group (it finished).
+  [[nodiscard]] bool has_summary() const;
+  /// Numeric attribute of /summary (wall_seconds, cpu_seconds, particles, elements, de_steps,
+  /// fe_steps, stages, converged); throws InputError if the run has no summary.
+  [[nodiscard]] double summary(const std::string& name) const;
+
+ private:
+  struct Impl;
+  std::string path_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Rows of a recording that end a stage: row i where the stage index changes after it, and the
+/// last row (the runner records every stage end, fedem/scene/stage_runner.hpp).
+std::vector<std::size_t> stage_end_rows(const std::vector<double>& stage);
+
+}  // namespace fedem::io

@@ -1,0 +1,88 @@
+#include "fedem/io/output_reader.hpp"
+
+#include <filesystem>
+
+#include "detail/hdf5_util.hpp"
+#include "fedem/core/error.hpp"
+
+namespace fedem::io {
+
+using detail::H5Handle;
+
+struct OutputFile::Impl {
+  H5Handle file;
+};
+
+OutputFile::OutputFile(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such output file");
+  H5E_BEGIN_TRY { impl_->file = H5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)); }
+  H5E_END_TRY;
+  if (!impl_->file.valid()) throw InputError(path + ": not an HDF5 file");
+  if (H5Aexists(impl_->file.get(), "format") <= 0 ||
+      detail::read_string_attribute(impl_->file.get(), "format") != "fedem-output")
+    throw InputError(path + ": not a fedem-run output (no format = fedem-output attribute)");
+}
+
+OutputFile::~OutputFile() = default;
+
+std::vector<std::string> OutputFile::series_names() const {
+  std::vector<std::string> names;
+  if (!detail::exists(impl_->file.get(), "/series")) return names;
+  H5Handle g = detail::open_group(impl_->file.get(), "series");
+  hsize_t count = 0;
+  H5Gget_num_objs(g.get(), &count);
+  for (hsize_t k = 0; k < count; ++k) {
+    char buf[512];
+    H5Gget_objname_by_idx(g.get(), k, buf, sizeof buf);
+    names.emplace_back(buf);
+  }
+  return names;
+}
+
+OutputSeries OutputFile::series(const std::string& name) const {
+  const std::string where = "/series/" + name;
+  if (!detail::exists(impl_->file.get(), where)) {
+    std::string present;
+    for (const std::string& n : series_names()) present += (present.empty() ? "" : ", ") + n;
+    throw InputError(path_ + ": no series '" + name + "' (recorded: " + present + ")");
+  }
+  OutputSeries s;
+  s.name = name;
+  s.values = detail::read_doubles(impl_->file.get(), where);
+  H5Handle d(detail::check(H5Dopen2(impl_->file.get(), where.c_str(), H5P_DEFAULT), "open " + where));
+  if (H5Aexists(d.get(), "units") > 0) s.units = detail::read_string_attribute(d.get(), "units");
+  if (H5Aexists(d.get(), "meaning") > 0) s.meaning = detail::read_string_attribute(d.get(), "meaning");
+  return s;
+}
+
+std::string OutputFile::attribute(const std::string& name) const {
+  if (H5Aexists(impl_->file.get(), name.c_str()) <= 0) return "";
+  return detail::read_string_attribute(impl_->file.get(), name);
+}
+
+long OutputFile::stage_count() const {
+  if (!detail::exists(impl_->file.get(), "/stages/steps")) return 0;
+  H5Handle d(detail::check(H5Dopen2(impl_->file.get(), "/stages/steps", H5P_DEFAULT), "open /stages/steps"));
+  return static_cast<long>(detail::size_of(d.get()));
+}
+
+bool OutputFile::has_summary() const { return detail::exists(impl_->file.get(), "/summary"); }
+
+double OutputFile::summary(const std::string& name) const {
+  if (!has_summary()) throw InputError(path_ + ": the run has no summary (it did not finish)");
+  H5Handle g = detail::open_group(impl_->file.get(), "summary");
+  if (H5Aexists(g.get(), name.c_str()) <= 0) throw InputError(path_ + ": /summary has no attribute '" + name + "'");
+  H5Handle a(detail::check(H5Aopen(g.get(), name.c_str(), H5P_DEFAULT), "open attribute " + name));
+  H5Handle t(H5Aget_type(a.get()));
+  const bool integer = H5Tget_class(t.get()) == H5T_INTEGER;
+  return integer ? static_cast<double>(detail::read_long_attribute(g.get(), name)) : detail::read_double_attribute(g.get(), name);
+}
+
+std::vector<std::size_t> stage_end_rows(const std::vector<double>& stage) {
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < stage.size(); ++i)
+    if (i + 1 == stage.size() || stage[i + 1] != stage[i]) rows.push_back(i);
+  return rows;
+}
+
+}  // namespace fedem::io
