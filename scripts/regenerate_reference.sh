@@ -34,15 +34,15 @@ make_reference() {
   shift 4
   local work
   work="$(mktemp -d)"
-  trap 'rm -rf "$work"' RETURN
   local load
   load="$(cut -d' ' -f1-3 /proc/loadavg)"
   echo "regenerate_reference: $ref <- fedem-run $* (load $load)"
   OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}" \
     "$run" "$@" -o "$work/out.h5" --summary "$work/summary.json" --quiet
   "$export_ref" "$work/out.h5" --x "$x" --y "$y" --points "$points" -o "$ref" --overwrite \
-    --rerun "$*" --commit "$commit" --resolution "${RESOLUTION:-the case's, with the --set overrides of the command}" \
+    --rerun "$*" --commit "$commit" --resolution "${RESOLUTION:-the case file with the --set overrides of the command}" \
     --note "machine load (1, 5, 15 min) at the start: $load; OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}; $(nproc) cores"
+  rm -rf "$work"
   echo "regenerate_reference: wrote $ref"
 }
 

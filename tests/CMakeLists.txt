@@ -39,4 +39,8 @@ foreach(kind unit verification stability regression)
     endif()
   endforeach()
 endforeach()
+# Whole cases against reference curves (cases/ci, needs fedem-run).
+if(TARGET fedem-run)
+  add_subdirectory(regression)
+endif()
 add_subdirectory(install)

@@ -10,6 +10,7 @@
 /// `--rerun` is the fedem-run command line (without the program name and without -o, --summary)
 /// that made OUT.h5; scripts/regenerate_reference.sh reads it back to remake the file.
 #include <boost/program_options.hpp>
+#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -26,9 +27,17 @@ namespace po = boost::program_options;
 
 namespace {
 
+/// Shortest text that reads back as the same double.
 std::string number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+/// Four significant digits (run times).
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
 
@@ -54,7 +63,7 @@ void write_header(std::ostream& o, const fedem::io::OutputFile& f, const fedem::
   o << "# commit: " << (vm.count("commit") ? vm["commit"].as<std::string>() : std::string("unknown")) << "\n"
     << "# fedem: " << f.attribute("fedem_version") << " (" << f.attribute("build_type") << ", " << f.attribute("compiler")
     << ")\n";
-  o << "# run time: wall " << number(f.summary("wall_seconds")) << " s, CPU " << number(f.summary("cpu_seconds"))
+  o << "# run time: wall " << short_number(f.summary("wall_seconds")) << " s, CPU " << short_number(f.summary("cpu_seconds"))
     << " s, " << static_cast<long>(f.summary("fe_steps")) << " FE steps, " << static_cast<long>(f.summary("de_steps"))
     << " DE steps, " << static_cast<long>(f.summary("stages")) << " stages"
     << (f.summary("converged") != 0.0 ? " (all converged)" : " (NOT all converged)") << "\n";

@@ -1,0 +1,63 @@
+# Regression variant of cases/tensile_SS0.yaml (the in-air tensile index test of the SS-0 footing
+# geogrid, FE only): the same grid, mesh and material, so the same physics, but two 1 % strain
+# increments to 2 % instead of four 0.5 % ones, and the FE residual ratio tolerance 1e-5
+# instead of 1e-6. The mesh is not coarsened: the rib width is calibrated on this mesh
+# (docs/geogrid.md), and a coarser grid would measure a different stiffness.
+#
+# Compared by tests/regression with
+#  - fedem_reference: cases/ci/reference/tensile_SS0.csv, made by the paper-scale case (its header
+#    says how); the reference points at the stage ends this variant shares (1 and 2 %) are
+#    compared. Tolerance max_rel 1e-3: TOLREASON_SS0
+#  - paper_stiffness: the paper's stated secant stiffness as a line (cases/reference/
+#    paper_tensile_SS0.csv), tolerance max_rel 0.02 (the calibration's acceptance band).
+#
+# Run time: RUNTIME_CI_SS0
+materials:
+  structure: {young_modulus: 1.4e9, poisson_ratio: 0.3}
+fe:
+  mesh: geogrid
+  geogrid:
+    length: 0.76
+    width: 0.3
+    longitudinal_count: 11
+    transverse_count: 21
+    longitudinal_width: 4.38e-3
+    longitudinal_thickness: 0.76e-3
+    transverse_width: 4.38e-3
+    transverse_thickness: 0.76e-3
+    junction_thickness: 0.76e-3
+    elements_across: 1
+    elements_along: 4
+    elements_through_thickness: 1
+  element: standard
+  mass: fictitious
+  clamp_set: clamp
+  fixed:
+    - {set: far_end, dofs: xyz}
+stages:
+  - name: strain_1.0
+    clamp: {velocity: 2.5e-5, displacement: 0.0076, direction: [-1, 0, 0]}
+    tolerances: {fe_residual: 1.0e-5}
+    limits: {max_steps: 200000}
+    fatal: true
+  - name: strain_2.0
+    clamp: {velocity: 2.5e-5, displacement: 0.0076, direction: [-1, 0, 0]}
+    tolerances: {fe_residual: 1.0e-5}
+    limits: {max_steps: 200000}
+    fatal: true
+outputs:
+  series: [time, stage, steps, fe_residual, clamp_displacement, clamp_force, clamp_strain, clamp_force_per_width,
+           set_far_end_force_x]
+  every_steps: 1000000000
+  snapshots: false
+references:
+  - name: paper_stiffness
+    file: ../reference/paper_tensile_SS0.csv
+    x: clamp_strain
+    y: clamp_force_per_width
+    tolerance: 0.02
+  - name: fedem_reference
+    file: reference/tensile_SS0.csv
+    x: clamp_strain
+    y: clamp_force_per_width
+    tolerance: 1.0e-3

@@ -1,0 +1,63 @@
+# Regression variant of cases/tensile_SS1.yaml (the in-air tensile index test of the SS-1 pullout
+# geogrid, FE only): the same grid, mesh and material, so the same physics, but two 1.5 % strain
+# increments to 3 % instead of six 0.5 % ones, and the FE residual ratio tolerance 1e-5
+# instead of 1e-6. The mesh is not coarsened: the rib width is calibrated on this mesh
+# (docs/geogrid.md), and a coarser grid would measure a different stiffness.
+#
+# Compared by tests/regression with
+#  - fedem_reference: cases/ci/reference/tensile_SS1.csv, made by the paper-scale case (its header
+#    says how); the reference points at the stage ends this variant shares (1.5 and 3 %) are
+#    compared. Tolerance max_rel 1e-3: TOLREASON_SS1
+#  - paper_stiffness: the paper's stated secant stiffness as a line (cases/reference/
+#    paper_tensile_SS1.csv), tolerance max_rel 0.02 (the calibration's acceptance band).
+#
+# Run time: RUNTIME_CI_SS1
+materials:
+  structure: {young_modulus: 2.8e9, poisson_ratio: 0.3}
+fe:
+  mesh: geogrid
+  geogrid:
+    length: 0.5
+    width: 0.3
+    longitudinal_count: 8
+    transverse_count: 19
+    longitudinal_width: 4.53e-3
+    longitudinal_thickness: 0.76e-3
+    transverse_width: 4.53e-3
+    transverse_thickness: 0.76e-3
+    junction_thickness: 0.76e-3
+    elements_across: 1
+    elements_along: 4
+    elements_through_thickness: 1
+  element: standard
+  mass: fictitious
+  clamp_set: clamp
+  fixed:
+    - {set: far_end, dofs: xyz}
+stages:
+  - name: strain_1.5
+    clamp: {velocity: 2.5e-5, displacement: 0.0075, direction: [-1, 0, 0]}
+    tolerances: {fe_residual: 1.0e-5}
+    limits: {max_steps: 200000}
+    fatal: true
+  - name: strain_3.0
+    clamp: {velocity: 2.5e-5, displacement: 0.0075, direction: [-1, 0, 0]}
+    tolerances: {fe_residual: 1.0e-5}
+    limits: {max_steps: 200000}
+    fatal: true
+outputs:
+  series: [time, stage, steps, fe_residual, clamp_displacement, clamp_force, clamp_strain, clamp_force_per_width,
+           set_far_end_force_x]
+  every_steps: 1000000000
+  snapshots: false
+references:
+  - name: paper_stiffness
+    file: ../reference/paper_tensile_SS1.csv
+    x: clamp_strain
+    y: clamp_force_per_width
+    tolerance: 0.02
+  - name: fedem_reference
+    file: reference/tensile_SS1.csv
+    x: clamp_strain
+    y: clamp_force_per_width
+    tolerance: 1.0e-3

@@ -1,0 +1,26 @@
+# Regression tests: every cases/ci/*.yaml runs through fedem-run, one CTest each, labelled
+# "regression" and its module (de: a sample only, fe: a mesh only, coupling: both). The test
+# reads the run's summary JSON (check_case.cmake) and fails if fedem-run fails, if the case names
+# no reference curve with a tolerance, if a reference compares no point, or if an error exceeds
+# the tolerance the case states (references[].tolerance and .tolerance_measure).
+#
+# The cases are globbed at configure time with CONFIGURE_DEPENDS: a case file added to cases/ci
+# later is picked up by the next build (which re-runs CMake when the glob changes), no list to edit.
+file(GLOB _ci_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/ci/*.yaml)
+foreach(_case ${_ci_cases})
+  get_filename_component(_name ${_case} NAME_WE)
+  file(READ ${_case} _text)
+  set(_module fe)
+  if(_text MATCHES "(^|\n)sample:")
+    set(_module de)
+    if(_text MATCHES "(^|\n)fe:")
+      set(_module coupling)
+    endif()
+  endif()
+  set(_work ${CMAKE_CURRENT_BINARY_DIR}/${_name})
+  add_test(NAME regression_${_name}
+           COMMAND ${CMAKE_COMMAND} -DFEDEM_RUN=$<TARGET_FILE:fedem-run> -DCASE=${_case} -DWORK=${_work}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case.cmake)
+  # 3 minutes is the cases' budget on 2 cores; the timeout leaves room for a loaded machine.
+  set_tests_properties(regression_${_name} PROPERTIES LABELS "regression;${_module}" TIMEOUT 900)
+endforeach()
