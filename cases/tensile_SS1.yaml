@@ -37,7 +37,10 @@
 #  - Records only at stage ends (every_steps larger than any stage): the curve holds converged
 #    states only, which is what a reference curve compares.
 #
-# Measured: J = 285.79 kN/m at every strain (paper: 285.6 kN/m, +0.07 %); run time RUNTIME_SS1
+# Measured: J = 285.79 kN/m at every strain (paper: 285.6 kN/m, +0.07 %); F/W = 8573.7 N/m at 3 %.
+# Run time measured with 1 OpenMP thread (OMP_WAIT_POLICY=passive) on the
+# 2-core machine at load average 9.8 (other developers' builds): wall 6.8 s, CPU 2.6 s, 19800 FE steps.
+# (With the OpenMP default of 2 threads and no passive wait policy: wall 53 s, CPU 21 s.)
 # Regression variant: cases/ci/tensile_SS1.yaml, compared with cases/ci/reference/tensile_SS1.csv,
 # which this case made (scripts/regenerate_reference.sh cases/ci/reference/tensile_SS1.csv).
 materials:
@@ -102,4 +105,5 @@ references:
     file: reference/paper_tensile_SS1.csv
     x: clamp_strain
     y: clamp_force_per_width
+    model_points: stage_ends
     tolerance: 0.02

@@ -23,6 +23,7 @@
 #include "fedem/io/case_schema.hpp"
 #include "fedem/io/checkpoint.hpp"
 #include "fedem/io/hdf5_writer.hpp"
+#include "fedem/io/output_reader.hpp"
 #include "fedem/scene/reference_error.hpp"
 #include "fedem/scene/stage_runner.hpp"
 
@@ -296,8 +297,19 @@ int run_case_main(int argc, char** argv) {
     s.fe_steps = scene.has_fe() ? scene.fe().step_count() : 0;
     s.stages = static_cast<int>(runner.state().results.size());
     s.converged = runner.all_converged();
-    for (const scene::ReferenceSpec& r : c.references)
-      s.errors.push_back(scene::reference_error(r, writer->series(r.x), writer->series(r.y)));
+    for (const scene::ReferenceSpec& r : c.references) {
+      std::vector<double> x = writer->series(r.x), y = writer->series(r.y);
+      if (r.stage_ends_only) {  // the converged state of each stage: its last record
+        std::vector<double> xs, ys;
+        for (std::size_t row : io::stage_end_rows(writer->series("stage"))) {
+          xs.push_back(x[row]);
+          ys.push_back(y[row]);
+        }
+        x.swap(xs);
+        y.swap(ys);
+      }
+      s.errors.push_back(scene::reference_error(r, x, y));
+    }
     writer->write_summary(s);
     std::filesystem::remove(checkpoint);
     if (!quiet) print_summary(std::cout, s, runner.state().results, c.references);

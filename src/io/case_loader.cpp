@@ -660,6 +660,10 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       r.y = check_series(rf[i]["y"], p + ".y");
       read_reference(r, rf[i]["file"], p + ".file", rep);
       r.tolerance = rf[i]["tolerance"].as<double>();
+      r.stage_ends_only = rf[i]["model_points"].as<std::string>() == "stage_ends";
+      if (r.stage_ends_only && !c.outputs.series.empty() &&
+          std::find(c.outputs.series.begin(), c.outputs.series.end(), "stage") == c.outputs.series.end())
+        rep.fail(rf[i]["model_points"], p + ".model_points", "stage_ends needs the stage series in outputs.series");
       r.tolerance_measure = scene::tolerance_measure(rf[i]["tolerance_measure"].as<std::string>());
       c.references.push_back(std::move(r));
     }

@@ -245,6 +245,10 @@ std::vector<KeySpec> build_schema() {
   s.push_back(text("references[].y", R, "", "recorded series compared with the reference y"));
   s.push_back(nonnegative("references[].tolerance", D, "0", "-",
                           "largest error allowed (measured by tolerance_measure; unit of y for *_abs); 0 = reported, not checked"));
+  s.push_back(choice("references[].model_points", D, "all", "all|stage_ends",
+                     "model records compared: all (interpolated along the recording, first bracketing segment) or "
+                     "stage_ends (the converged state of each stage only: use it for curves held at each increment, "
+                     "where all would take the first arrival at a held x); stage_ends needs the stage series"));
   s.push_back(choice("references[].tolerance_measure", D, "max_rel", "max_rel|rms_rel|max_abs|rms_abs",
                      "error measure the tolerance applies to (summary JSON: within_tolerance)"));
   return s;

@@ -24,3 +24,16 @@ foreach(_case ${_ci_cases})
   # 3 minutes is the cases' budget on 2 cores; the timeout leaves room for a loaded machine.
   set_tests_properties(regression_${_name} PROPERTIES LABELS "regression;${_module}" TIMEOUT 900)
 endforeach()
+
+# The checker itself must fail on a case it cannot pass: an exceeded tolerance, and a reference
+# that compares no point (which would otherwise pass on zero error).
+foreach(_check "small_grid;exceeds the tolerance" "out_of_range;no reference point lies inside")
+  list(GET _check 0 _name)
+  list(GET _check 1 _expect)
+  add_test(NAME regression_checker_${_name}
+           COMMAND ${CMAKE_COMMAND} -DFEDEM_RUN=$<TARGET_FILE:fedem-run> -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/data/${_name}.yaml
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/checker_${_name} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case.cmake)
+  # Passes only if the checker printed the expected failure (its exit status is then ignored).
+  set_tests_properties(regression_checker_${_name} PROPERTIES LABELS "regression;fe" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "${_expect}")
+endforeach()

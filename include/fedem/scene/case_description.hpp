@@ -220,6 +220,7 @@ struct ReferenceSpec {
   std::vector<double> x_points, y_points;  ///< the curve, read at load
   double tolerance = 0.0;  ///< largest allowed error (0: reported only); unit of y for the *_abs measures
   ToleranceMeasure tolerance_measure = ToleranceMeasure::kMaxRel;
+  bool stage_ends_only = false;  ///< compare the stage-end records only (references[].model_points)
 };
 
 struct CaseDescription {
