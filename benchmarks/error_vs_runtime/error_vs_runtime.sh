@@ -61,6 +61,7 @@ for variant in "$@"; do
   label="${variant%%:*}"
   sets=""
   [[ "$variant" == *:* ]] && sets="${variant#*:}"
+  sets="${sets#"${sets%%[![:space:]]*}"}"  # without leading spaces
   args=()
   for kv in $sets; do
     if [[ "$kv" == stages\[\*\].* ]]; then

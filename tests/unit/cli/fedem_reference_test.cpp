@@ -107,6 +107,14 @@ TEST(FedemReference, ExportsStageEndsWithProvenanceAndReadsBackExactly) {
              small_tensile_case("references:\n"
                                 "  - {name: own, file: ref.csv, x: clamp_strain, y: clamp_force_per_width, tolerance: 1.0e-12,\n"
                                 "     model_points: stage_ends}\n"));
+  // fedem-run lists it (what scripts/regenerate_reference.sh reads), resolved against the case's
+  // folder: here the current one; from the parent folder, sub/ref.csv.
+  const auto listed = run_fedem(dir.path().string(), "case2.yaml --list-references");
+  ASSERT_EQ(listed.status, 0) << listed.output;
+  EXPECT_EQ(listed.output, "own\tref.csv\tclamp_strain\tclamp_force_per_width\n");
+  const std::string sub = dir.path().filename().string();
+  const auto from_parent = run_fedem(dir.path().parent_path().string(), "'" + sub + "/case2.yaml' --list-references");
+  EXPECT_EQ(from_parent.output, "own\t" + sub + "/ref.csv\tclamp_strain\tclamp_force_per_width\n");
   const auto again = run_fedem(dir.path().string(), "case2.yaml -o out2.h5 -q --summary s.json");
   ASSERT_EQ(again.status, 0) << again.output;
   const std::string json = read_file(dir.file("s.json"));
