@@ -35,8 +35,8 @@
 #    states only, which is what a reference curve compares.
 #
 # Measured: J = 182.20 kN/m at every strain (paper: 182 kN/m, +0.11 %); F/W = 3644.0 N/m at 2 %.
-# Run time measured with 1 OpenMP thread (OMP_WAIT_POLICY=passive) on the
-# 2-core machine at load average 9.8 (other developers' builds): wall 10.6 s, CPU 4.1 s, 17100 FE steps.
+# Run time measured with 1 OpenMP thread (OMP_WAIT_POLICY=passive) on the 2-core machine at
+# load average 9.8 (other developers' builds): wall 10.6 s, CPU 4.1 s, 17100 FE steps.
 # Regression variant: cases/ci/tensile_SS0.yaml, compared with cases/ci/reference/tensile_SS0.csv,
 # which this case made (scripts/regenerate_reference.sh cases/ci/reference/tensile_SS0.csv).
 materials:

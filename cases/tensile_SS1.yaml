@@ -38,8 +38,8 @@
 #    states only, which is what a reference curve compares.
 #
 # Measured: J = 285.79 kN/m at every strain (paper: 285.6 kN/m, +0.07 %); F/W = 8573.7 N/m at 3 %.
-# Run time measured with 1 OpenMP thread (OMP_WAIT_POLICY=passive) on the
-# 2-core machine at load average 9.8 (other developers' builds): wall 6.8 s, CPU 2.6 s, 19800 FE steps.
+# Run time measured with 1 OpenMP thread (OMP_WAIT_POLICY=passive) on the 2-core machine at
+# load average 9.8 (other developers' builds): wall 6.8 s, CPU 2.6 s, 19800 FE steps.
 # (With the OpenMP default of 2 threads and no passive wait policy: wall 53 s, CPU 21 s.)
 # Regression variant: cases/ci/tensile_SS1.yaml, compared with cases/ci/reference/tensile_SS1.csv,
 # which this case made (scripts/regenerate_reference.sh cases/ci/reference/tensile_SS1.csv).

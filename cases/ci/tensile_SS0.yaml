@@ -7,16 +7,16 @@
 # Compared by tests/regression with
 #  - fedem_reference: cases/ci/reference/tensile_SS0.csv, made by the paper-scale case (its header
 #    says how); the reference points inside this variant's recorded range (1 to 2 %: 3 points,
-#    interpolated between its two stage ends, exact for this linear grid) are compared. Tolerance max_rel 1e-3: the looser residual
-#    (1e-5) leaves a measured max_rel of 2.2e-4 against the 1e-6 reference; 1e-3 is about five
-#    times that, room for round-off differences between compilers and machines, while a change
-#    of the element, the mesh generator, the material or the relaxation that moves the stiffness
-#    by more than about 0.1 % fails.
+#    interpolated between its two stage ends, exact for this linear grid) are compared.
+#    Tolerance max_rel 1e-3: the looser residual (1e-5) leaves a measured max_rel of 2.2e-4 against
+#    the 1e-6 reference; 1e-3 is about five times that, room for round-off differences between
+#    compilers and machines, while a change of the element, the mesh generator, the material or the
+#    relaxation that moves the stiffness by more than about 0.1 % fails.
 #  - paper_stiffness: the paper's stated secant stiffness as a line (cases/reference/
 #    paper_tensile_SS0.csv), tolerance max_rel 0.02 (the calibration's acceptance band).
 #
-# Run time measured with 1 OpenMP thread (OMP_WAIT_POLICY=passive) on the
-# 2-core machine at load average 9.8 (other developers' builds): wall 3.6 s, CPU 1.4 s, 7400 FE steps.
+# Run time measured with 1 OpenMP thread (OMP_WAIT_POLICY=passive) on the 2-core machine at
+# load average 9.8 (other developers' builds): wall 3.6 s, CPU 1.4 s, 7400 FE steps.
 materials:
   structure: {young_modulus: 1.4e9, poisson_ratio: 0.3}
 fe:
