@@ -42,6 +42,7 @@ void CoupledSolver::initialize() {
   de_.initialize();
   contacts_.clear();
   facets_ = FacetSet{};
+  facets_stale_ = false;
   grid_ = FacetGrid{};
   active_.clear();
   position_at_search_.clear();
@@ -51,11 +52,15 @@ void CoupledSolver::initialize() {
 
   facets_.build(fe_->mesh());
   const Index nodes = fe_->node_count();
-  node_x_.resize(static_cast<std::size_t>(nodes));
-  node_v_.resize(static_cast<std::size_t>(nodes));
+  node_x_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  node_v_.assign(static_cast<std::size_t>(nodes), Vec3::Zero());
+  node_x_binned_.clear();
+  node_drift_ = 0.0;
   node_stiffness_.assign(static_cast<std::size_t>(nodes), 0.0);
   load_fe_state();
-  facets_.refresh(node_x_);
+  refresh_all_facets();
+  hot_quads_.clear();
+  quad_is_hot_.assign(static_cast<std::size_t>(facets_.quad_count()), 0);
   impulse_.resize(nodes);
   interface_force_ = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(nodes));
   rolling_ = interface_.rolling_stiffness > 0.0;
@@ -82,23 +87,49 @@ void CoupledSolver::initialize() {
   update_broad_phase();
 }
 
-void CoupledSolver::load_fe_state() {
+bool CoupledSolver::load_fe_state() {
   nodes_moving_ = false;
+  bool moved = false;
+  const bool binned = node_x_binned_.size() == node_x_.size();
+  double drift = 0.0;
   for (Index i = 0; i < fe_->node_count(); ++i) {
-    node_x_[static_cast<std::size_t>(i)] = fe_->position(i);
-    node_v_[static_cast<std::size_t>(i)] = fe_->velocity(i);
-    nodes_moving_ |= node_v_[static_cast<std::size_t>(i)] != Vec3::Zero();
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3 x = fe_->position(i);
+    moved |= x != node_x_[k];
+    node_x_[k] = x;
+    node_v_[k] = fe_->velocity(i);
+    nodes_moving_ |= node_v_[k] != Vec3::Zero();
+    if (binned) drift = std::max(drift, (x - node_x_binned_[k]).cwiseAbs().maxCoeff());
   }
+  node_drift_ = drift;
+  return moved;
+}
+
+void CoupledSolver::refresh_hot_quads() {
+  facets_.refresh_quads(node_x_, hot_quads_);
+  facets_stale_ = static_cast<Index>(hot_quads_.size()) < facets_.quad_count();
+}
+
+void CoupledSolver::refresh_all_facets() const {
+  facets_.refresh(node_x_);
+  facets_stale_ = false;
+}
+
+const FacetSet& CoupledSolver::facets() const {
+  if (facets_stale_) refresh_all_facets();
+  return facets_;
 }
 
 void CoupledSolver::update_broad_phase() {
   const de::ParticleSet& p = de_.particles();
   bool search = position_at_search_.size() != static_cast<std::size_t>(p.size());
-  if (grid_.empty() || (facets_moved_ && !grid_.valid(facets_))) {
+  if (grid_.empty() || node_drift_ > margin_) {
+    if (facets_stale_) refresh_all_facets();
     grid_.build(facets_, cell_, margin_);
+    node_x_binned_ = node_x_;
+    node_drift_ = 0.0;
     search = true;
   }
-  facets_moved_ = false;
   if (!search) {
     // Candidates stay complete while every sphere is within a skin of where it was searched
     // (FacetGrid: facets within r + skin of that point are listed while the grid is valid).
@@ -114,18 +145,30 @@ void CoupledSolver::update_broad_phase() {
   }
   if (!search) return;
   grid_.find_candidates(p.position, p.radius, skin_, all_offset_, all_facet_);
+  // Compact to the active spheres (reused buffers) and collect the hot quads.
   active_.clear();
   cand_offset_.assign(1, 0);
   cand_facet_.clear();
+  for (Index q : hot_quads_) quad_is_hot_[static_cast<std::size_t>(q)] = 0;
+  hot_quads_.clear();
   for (Index i = 0; i < p.size(); ++i) {
     const auto b = static_cast<std::size_t>(all_offset_[static_cast<std::size_t>(i)]);
     const auto e = static_cast<std::size_t>(all_offset_[static_cast<std::size_t>(i) + 1]);
     if (b == e) continue;
     active_.push_back(i);
-    cand_facet_.insert(cand_facet_.end(), all_facet_.begin() + static_cast<std::ptrdiff_t>(b),
-                       all_facet_.begin() + static_cast<std::ptrdiff_t>(e));
+    for (std::size_t k = b; k < e; ++k) {
+      const Index f = all_facet_[k];
+      cand_facet_.push_back(f);
+      const auto q = static_cast<std::size_t>(FacetSet::facet_quad(f));
+      if (!quad_is_hot_[q]) {
+        quad_is_hot_[q] = 1;
+        hot_quads_.push_back(static_cast<Index>(q));
+      }
+    }
     cand_offset_.push_back(static_cast<Index>(cand_facet_.size()));
   }
+  std::sort(hot_quads_.begin(), hot_quads_.end());
+  if (facets_stale_) refresh_hot_quads();  // newly hot quads may be behind the nodes
   contacts_.remap(active_);
   position_at_search_ = p.position;
   ++searches_;
@@ -189,9 +232,13 @@ void CoupledSolver::de_substep() {
   // Between FE steps the facets move with the nodal velocities (nothing to do when the mesh is
   // at rest, e.g. fully held).
   if (nodes_moving_) {
-    for (std::size_t i = 0; i < node_x_.size(); ++i) node_x_[i] += dt * node_v_[i];
-    facets_.refresh(node_x_);
-    facets_moved_ = true;
+    double drift = 0.0;
+    for (std::size_t i = 0; i < node_x_.size(); ++i) {
+      node_x_[i] += dt * node_v_[i];
+      drift = std::max(drift, (node_x_[i] - node_x_binned_[i]).cwiseAbs().maxCoeff());
+    }
+    node_drift_ = drift;
+    refresh_hot_quads();
   }
   const auto t4 = Clock::now();
   timers_.de += seconds(t0, t1) + seconds(t2, t3);
@@ -224,9 +271,7 @@ void CoupledSolver::step() {
   const auto t1 = Clock::now();
   fe_->step();
   const auto t2 = Clock::now();
-  load_fe_state();
-  facets_.refresh(node_x_);
-  facets_moved_ = true;
+  if (load_fe_state()) refresh_hot_quads();
   const auto t3 = Clock::now();
   timers_.coupling += seconds(t0, t1) + seconds(t2, t3);
   timers_.fe += seconds(t1, t2);

@@ -26,18 +26,20 @@ void FacetContactList::clear() {
 }
 
 void FacetContactList::remap(std::span<const Index> active) {
-  // records_ is in ascending sphere order, `active` ascending: one merge walk.
-  std::vector<FacetContactRecord> kept;
-  kept.reserve(records_.size());
-  std::vector<Index> offset(active.size() + 1, 0);
+  // records_ is in ascending sphere order, `active` ascending: one merge walk into the spare
+  // buffers, then swapped in (no allocation once the buffers have grown).
+  std::vector<FacetContactRecord>& kept = spare_records_;
+  std::vector<Index>& offset = spare_offset_;
+  kept.clear();
+  offset.assign(active.size() + 1, 0);
   std::size_t r = 0;
   for (std::size_t a = 0; a < active.size(); ++a) {
     while (r < records_.size() && records_[r].sphere < active[a]) ++r;  // sphere no longer active
     while (r < records_.size() && records_[r].sphere == active[a]) kept.push_back(records_[r++]);
     offset[a + 1] = static_cast<Index>(kept.size());
   }
-  records_ = std::move(kept);
-  offset_ = std::move(offset);
+  records_.swap(kept);
+  offset_.swap(offset);
 }
 
 void FacetContactList::evaluate(const FacetSet& facets, const std::vector<Vec3>& node_velocity,

@@ -132,11 +132,18 @@ void FacetGrid::find_candidates(const std::vector<Vec3>& positions, const std::v
     facet.clear();
     return;
   }
+  const Vec3 grid_lo = origin_;
+  const Vec3 grid_hi = origin_ + cell_size_ * Vec3(static_cast<double>(dims_[0]), static_cast<double>(dims_[1]),
+                                                   static_cast<double>(dims_[2]));
   // Pass 1: count per sphere; pass 2: fill each sphere's own slice, then sort it.
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto s = static_cast<std::size_t>(i);
     const double reach = radii[s] + skin;
+    // A sphere whose box misses the grid's box has no candidates: one test, no cell walk.
+    if (((positions[s].array() + reach) < grid_lo.array()).any() ||
+        ((positions[s].array() - reach) > grid_hi.array()).any())
+      continue;
     Index count = 0;
     visit(positions[s].array() - reach, positions[s].array() + reach, [&](Index) { ++count; });
     offset[s + 1] = count;
@@ -146,6 +153,7 @@ void FacetGrid::find_candidates(const std::vector<Vec3>& positions, const std::v
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto s = static_cast<std::size_t>(i);
+    if (offset[s] == offset[s + 1]) continue;  // no candidates (most spheres away from the grid)
     const double reach = radii[s] + skin;
     auto out = static_cast<std::size_t>(offset[s]);
     visit(positions[s].array() - reach, positions[s].array() + reach, [&](Index f) { facet[out++] = f; });

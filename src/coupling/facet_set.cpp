@@ -98,34 +98,45 @@ void FacetSet::build(const fe::Mesh& mesh) {
   refresh(mesh.nodes);
 }
 
-void FacetSet::refresh(const std::vector<Vec3>& node_positions) {
-  if (empty()) return;
+void FacetSet::check_positions(const std::vector<Vec3>& node_positions) const {
   FEDEM_VERIFY(static_cast<Index>(node_positions.size()) >= node_count_,
                "FacetSet::refresh: " + std::to_string(node_positions.size()) + " node positions for a mesh of " +
                    std::to_string(node_count_) + " nodes");
-  const std::size_t nq = quad_nodes_.size();
-  for (std::size_t q = 0; q < nq; ++q) {
-    const fe::QuadFace& n = quad_nodes_[q];
-    const Vec3* x[4] = {&node_positions[static_cast<std::size_t>(n[0])], &node_positions[static_cast<std::size_t>(n[1])],
-                        &node_positions[static_cast<std::size_t>(n[2])], &node_positions[static_cast<std::size_t>(n[3])]};
-    const Vec3 c = 0.25 * (*x[0] + *x[1] + *x[2] + *x[3]);  // Eq. 11
-    centre_[q] = c;
-    // Fallback normal of the quad from its diagonals (for a zero-area facet).
-    const Vec3 quad_n = (*x[2] - *x[0]).cross(*x[3] - *x[1]);
-    const double quad_len = quad_n.norm();
-    const Vec3 quad_unit = quad_len > 0.0 ? Vec3(quad_n / quad_len) : Vec3::Zero();
-    for (std::size_t k = 0; k < 4; ++k) {
-      const std::size_t f = 4 * q + k;
-      const Vec3& a = *x[k];
-      const Vec3& b = *x[(k + 1) % 4];
-      v0_[f] = a;
-      v1_[f] = b;
-      const Vec3 nf = (b - a).cross(c - a);
-      const double len = nf.norm();
-      normal_[f] = len > 0.0 ? Vec3(nf / len) : quad_unit;
-      box_min_[f] = a.cwiseMin(b).cwiseMin(c);
-      box_max_[f] = a.cwiseMax(b).cwiseMax(c);
-    }
+}
+
+void FacetSet::refresh(const std::vector<Vec3>& node_positions) {
+  if (empty()) return;
+  check_positions(node_positions);
+  for (std::size_t q = 0; q < quad_nodes_.size(); ++q) refresh_quad(q, node_positions);
+}
+
+void FacetSet::refresh_quads(const std::vector<Vec3>& node_positions, std::span<const Index> quads) {
+  if (empty() || quads.empty()) return;
+  check_positions(node_positions);
+  for (Index q : quads) refresh_quad(at(q), node_positions);
+}
+
+void FacetSet::refresh_quad(std::size_t q, const std::vector<Vec3>& node_positions) {
+  const fe::QuadFace& n = quad_nodes_[q];
+  const Vec3* x[4] = {&node_positions[static_cast<std::size_t>(n[0])], &node_positions[static_cast<std::size_t>(n[1])],
+                      &node_positions[static_cast<std::size_t>(n[2])], &node_positions[static_cast<std::size_t>(n[3])]};
+  const Vec3 c = 0.25 * (*x[0] + *x[1] + *x[2] + *x[3]);  // Eq. 11
+  centre_[q] = c;
+  // Fallback normal of the quad from its diagonals (for a zero-area facet).
+  const Vec3 quad_n = (*x[2] - *x[0]).cross(*x[3] - *x[1]);
+  const double quad_len = quad_n.norm();
+  const Vec3 quad_unit = quad_len > 0.0 ? Vec3(quad_n / quad_len) : Vec3::Zero();
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t f = 4 * q + k;
+    const Vec3& a = *x[k];
+    const Vec3& b = *x[(k + 1) % 4];
+    v0_[f] = a;
+    v1_[f] = b;
+    const Vec3 nf = (b - a).cross(c - a);
+    const double len = nf.norm();
+    normal_[f] = len > 0.0 ? Vec3(nf / len) : quad_unit;
+    box_min_[f] = a.cwiseMin(b).cwiseMin(c);
+    box_max_[f] = a.cwiseMax(b).cwiseMax(c);
   }
 }
 

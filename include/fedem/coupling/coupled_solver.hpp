@@ -12,6 +12,7 @@
 ///         their forces added to the spheres; J += Δt_DE × Eq. 12 shares of the reactions
 ///         integrate the spheres, move the walls
 ///         move the facet nodes by Δt_DE × the nodal velocities, refresh the facets (Eq. 11)
+///         that are candidates of some sphere (see "Facet refresh" below)
 ///     contact stiffness at the facet nodes into the FE step bound (add_node_stiffness)
 ///     one FE step with external force J / Δt_FE
 ///     facet nodes take the FE positions and velocities
@@ -28,6 +29,15 @@
 ///    safety_FE × bound_FE.
 ///  - FE with relaxation (fictitious) masses: any n (substeps = 0 means 1); the FE masses are
 ///    scaled for Δt_FE = n Δt_DE at every FE step.
+///
+/// Facet refresh: the narrow phase reads only the candidate facets of the active spheres, so
+/// between broad-phase searches only their quads ("hot" quads) are moved to the current node
+/// positions, bitwise as a full refresh would; none when the nodes have not moved (all nodal
+/// velocities zero between FE steps, unchanged FE positions after an FE step). The other quads
+/// are refreshed when the facet grid is re-binned, and on demand by facets(). The grid stays
+/// valid while no facet node has moved more than the margin in any coordinate from where it
+/// was binned: a facet's box (of its corners and the centre node, a mean of nodes) then lies
+/// inside the box it was binned with, enlarged by the margin.
 ///
 /// A scene without an FE solver (or with an empty mesh) builds no facets and runs no facet
 /// search: step() is one plain DE step.
@@ -94,7 +104,9 @@ class CoupledSolver {
 
   // ---- State --------------------------------------------------------------------------------
   [[nodiscard]] bool has_fe() const { return fe_ != nullptr && !facets_.empty(); }
-  [[nodiscard]] const FacetSet& facets() const { return facets_; }
+  /// The facets at the current node positions (the quads no sphere can touch are brought up to
+  /// date here, on the first call after they moved).
+  [[nodiscard]] const FacetSet& facets() const;
   [[nodiscard]] const FacetContactList& facet_contacts() const { return contacts_; }
   [[nodiscard]] int substeps() const { return n_; }  ///< n of the last FE step
   [[nodiscard]] double de_time_step() const { return de_.time_step(); }
@@ -121,32 +133,38 @@ class CoupledSolver {
   void choose_steps();
   void de_substep();
   void update_broad_phase();
-  void load_fe_state();
+  bool load_fe_state();  // true when a node position changed
+  void refresh_hot_quads();
+  void refresh_all_facets() const;
 
   de::Solver& de_;
   fe::RelaxationSolver* fe_ = nullptr;
   InterfaceMaterial interface_;
   CouplingSettings settings_;
 
-  FacetSet facets_;
+  mutable FacetSet facets_;  // mutable: facets() completes a partial refresh (logically const)
   FacetGrid grid_;
   FacetContactList contacts_;
   InterfaceImpulse impulse_;
   Eigen::VectorXd interface_force_;
   std::vector<double> node_stiffness_;
   std::vector<Vec3> node_x_, node_v_;
+  std::vector<Vec3> node_x_binned_;  // node positions when the facet grid was last binned
+  double node_drift_ = 0.0;          // max over nodes of |x − x_binned|_∞ [m]
 
   // Broad phase: candidates per active sphere.
   std::vector<Index> all_offset_, all_facet_;
   std::vector<Index> active_, cand_offset_, cand_facet_;
   std::vector<Vec3> position_at_search_;
+  std::vector<Index> hot_quads_;   // quads of the candidate facets, ascending
+  std::vector<char> quad_is_hot_;  // per quad (scratch for hot_quads_)
   double skin_ = 0.0, margin_ = 0.0, cell_ = 0.0;
 
   bool initialized_ = false;
   bool de_automatic_ = true;
   bool rolling_ = false;
   bool nodes_moving_ = false;      // some FE node velocity is non-zero (facets move between FE steps)
-  bool facets_moved_ = true;       // facets refreshed since the last grid validity check
+  mutable bool facets_stale_ = false;  // some quad not hot is behind the node positions
   double lambda_potential_ = 0.0;  // one interface contact per sphere, max over spheres [1/s²]
   int n_ = 1;
   long searches_ = 0, narrow_passes_ = 0;

@@ -115,6 +115,8 @@ class FacetContactList {
   std::vector<FacetContactRecord> records_;  // sphere order
   std::vector<Index> offset_;                // per active sphere + 1: its range in records_
   std::vector<ThreadScratch> scratch_;
+  std::vector<FacetContactRecord> spare_records_;  // remap's output buffers, swapped in
+  std::vector<Index> spare_offset_;
   FacetContactStatistics stats_;
 };
 

@@ -21,6 +21,7 @@
 /// the connected surface one contact per sphere is formed against (facet_contact_geometry.hpp).
 /// Storage is a structure of arrays, per quad and per facet. A mesh without elements builds no
 /// facets.
+#include <span>
 #include <vector>
 
 #include "fedem/core/types.hpp"
@@ -38,6 +39,10 @@ class FacetSet {
   /// Move the facets to the current nodal positions (global node ids, size ≥ the mesh's node
   /// count): corners, centre nodes (Eq. 11), normals and bounding boxes. Allocates nothing.
   void refresh(const std::vector<Vec3>& node_positions);
+  /// The same for the listed quads only (ids < quad_count(), any order): their four facets,
+  /// centre node, normals and boxes; the other quads keep their geometry. Bitwise the same
+  /// result for a quad as refresh(). Allocates nothing.
+  void refresh_quads(const std::vector<Vec3>& node_positions, std::span<const Index> quads);
 
   [[nodiscard]] bool empty() const { return quad_nodes_.empty(); }
   [[nodiscard]] Index quad_count() const { return static_cast<Index>(quad_nodes_.size()); }
@@ -86,6 +91,8 @@ class FacetSet {
 
  private:
   static std::size_t at(Index i) { return static_cast<std::size_t>(i); }
+  void check_positions(const std::vector<Vec3>& node_positions) const;
+  void refresh_quad(std::size_t q, const std::vector<Vec3>& node_positions);
 
   Index node_count_ = 0;
   Index patch_count_ = 0;
