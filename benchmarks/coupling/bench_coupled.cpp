@@ -178,6 +178,9 @@ int main(int argc, char** argv) {
     settle_fe_steps += 50;
     conv = coupled.convergence(tolerance, fe_tolerance);
     if (s.time() > fall && conv.converged) break;
+    if (settle_fe_steps % 2000 == 0)  // progress on stderr
+      std::fprintf(stderr, "settling: t = %.4f s, unbalanced %.3e, FE residual %.3e, facet contacts %d\n", s.time(),
+                   conv.de_unbalanced_ratio, conv.fe_residual_ratio, static_cast<int>(coupled.facet_contacts().size()));
   }
   s.settings().local_damping = timing_damping;
   const double settle_seconds = seconds_since(t_prep);

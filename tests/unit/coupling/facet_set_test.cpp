@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -107,6 +109,34 @@ TEST(FacetSet, RefreshFollowsTheNodesWithoutAllocating) {
   s.refresh(x);
   EXPECT_EQ(g_allocations.load(), before) << "refresh must not allocate";
   expect_matches_positions(s, x);
+}
+
+TEST(FacetSet, RefreshOfListedQuadsEqualsAFullRefreshThereAndLeavesTheRest) {
+  const fe::Mesh m = box_mesh(2, 2, 1, Vec3(0, 0, 0), Vec3(1.0, 1.0, 0.2));
+  FacetSet partial, full;
+  partial.build(m);
+  full.build(m);
+  std::vector<Vec3> x = m.nodes;
+  for (Vec3& p : x) p += Vec3(0.1 * p.y(), -0.05 * p.z(), 0.2 * p.x() * p.y() + 0.03 * p.x());
+  const std::array<Index, 3> listed{5, 1, 7};  // any order
+  const long before = g_allocations.load();
+  partial.refresh_quads(x, listed);
+  EXPECT_EQ(g_allocations.load(), before) << "refresh_quads must not allocate";
+  full.refresh(x);
+  FacetSet reference;
+  reference.build(m);  // the reference positions
+  for (Index q = 0; q < partial.quad_count(); ++q) {
+    const bool in = std::find(listed.begin(), listed.end(), q) != listed.end();
+    const FacetSet& expected = in ? full : reference;
+    EXPECT_EQ(partial.quad_centre(q), expected.quad_centre(q)) << "quad " << q;
+    for (Index f = 4 * q; f < 4 * q + 4; ++f) {
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(partial.vertex(f, j), expected.vertex(f, j));
+      EXPECT_EQ(partial.normal(f), expected.normal(f));  // bitwise: the same arithmetic
+      EXPECT_EQ(partial.box_min(f), expected.box_min(f));
+      EXPECT_EQ(partial.box_max(f), expected.box_max(f));
+    }
+  }
+  EXPECT_THROW(partial.refresh_quads(std::vector<Vec3>(3, Vec3::Zero()), listed), fedem::Error);
 }
 
 TEST(FacetSet, RefreshRejectsTooFewPositions) {

@@ -28,6 +28,7 @@ struct Outcome {
   Eigen::VectorXd displacements;
   std::vector<Vec3> contact_forces;
   long searches = 0;
+  bool facets_current = false;  // facets() equals a full refresh at the current node positions
 };
 
 Outcome run_strip(int threads, int steps) {
@@ -59,6 +60,15 @@ Outcome run_strip(int threads, int steps) {
   out.displacements = grid.displacements();
   for (const auto& c : coupled.facet_contacts().records()) out.contact_forces.push_back(c.force);
   out.searches = coupled.facet_searches();
+  // Between broad-phase searches only the quads spheres can touch follow the nodes; facets()
+  // must still give every quad at the current positions, bitwise as a full refresh.
+  FacetSet full;
+  full.build(grid.mesh());
+  full.refresh(coupled.node_positions());
+  const FacetSet& f = coupled.facets();
+  out.facets_current = f.facet_count() == full.facet_count();
+  for (Index k = 0; out.facets_current && k < f.facet_count(); ++k)
+    for (int j = 0; j < 3; ++j) out.facets_current &= f.vertex(k, j) == full.vertex(k, j) && f.normal(k) == full.normal(k);
   return out;
 }
 
@@ -77,6 +87,8 @@ TEST(CoupledThreads, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
                         static_cast<std::size_t>(one.displacements.size())));
   EXPECT_TRUE(same_bits(one.contact_forces[0].data(), two.contact_forces[0].data(), 3 * one.contact_forces.size()));
   EXPECT_GT(one.displacements.cwiseAbs().maxCoeff(), 0.0) << "the grid must have been loaded";
+  EXPECT_TRUE(one.facets_current);
+  EXPECT_TRUE(two.facets_current);
 }
 
 TEST(CoupledThreads, ASceneWithoutAMeshRunsNoFacetSearch) {
