@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
       ("settle-damping", po::value(&settle_damping)->default_value(settle_damping),
        "DE local damping while settling (Table 1's 0.2 is restored for timing)")
       ("packing", po::value(&packing), "start from this settled slab (written by --save-packing)")
-      ("save-packing", po::value(&save), "write the settled slab to this file");
+      ("save-packing", po::value(&save), "write the settled slab to this file (also every 2000 FE steps of settling)");
   po::variables_map vm;
   try {
     po::store(po::parse_command_line(argc, argv, opts), vm);
@@ -171,21 +171,9 @@ int main(int argc, char** argv) {
   for (const Vec3& x : s.particles().position) top = std::max(top, x.z());
   const double fall =
       packing.empty() ? 1.3 * std::sqrt(2.0 * top / (9.81 * (1.0 - settle_damping))) : 0.0;
-  long settle_fe_steps = 0;
-  cp::CoupledConvergence conv = coupled.convergence(tolerance, fe_tolerance);
-  while (s.time() < max_settle_time) {
-    coupled.run(50);
-    settle_fe_steps += 50;
-    conv = coupled.convergence(tolerance, fe_tolerance);
-    if (s.time() > fall && conv.converged) break;
-    if (settle_fe_steps % 2000 == 0)  // progress on stderr
-      std::fprintf(stderr, "settling: t = %.4f s, unbalanced %.3e, FE residual %.3e, facet contacts %d\n", s.time(),
-                   conv.de_unbalanced_ratio, conv.fe_residual_ratio, static_cast<int>(coupled.facet_contacts().size()));
-  }
-  s.settings().local_damping = timing_damping;
-  const double settle_seconds = seconds_since(t_prep);
-  const double settle_time = s.time();
-  if (!save.empty()) {
+  // The slab as it is now, to --save-packing (also during settling, so an interrupted settle can
+  // be continued with --packing).
+  auto save_slab = [&]() -> bool {
     fedem::bench::SlabState out;
     for (Index i = 0; i < s.particles().size(); ++i) {
       out.centre.push_back(s.particles().position[static_cast<std::size_t>(i)]);
@@ -196,9 +184,26 @@ int main(int argc, char** argv) {
       fedem::bench::write_slab_state(save, out);
     } catch (const fedem::InputError& e) {
       std::cerr << "fedem-bench-coupled: " << e.what() << "\n";
-      return 2;
+      return false;
     }
+    return true;
+  };
+  long settle_fe_steps = 0;
+  cp::CoupledConvergence conv = coupled.convergence(tolerance, fe_tolerance);
+  while (s.time() < max_settle_time) {
+    coupled.run(50);
+    settle_fe_steps += 50;
+    conv = coupled.convergence(tolerance, fe_tolerance);
+    if (s.time() > fall && conv.converged) break;
+    if (settle_fe_steps % 2000 != 0) continue;
+    if (!save.empty() && !save_slab()) return 2;
+    std::fprintf(stderr, "settling: t = %.4f s, unbalanced %.3e, FE residual %.3e, facet contacts %d\n", s.time(),
+                   conv.de_unbalanced_ratio, conv.fe_residual_ratio, static_cast<int>(coupled.facet_contacts().size()));
   }
+  s.settings().local_damping = timing_damping;
+  const double settle_seconds = seconds_since(t_prep);
+  const double settle_time = s.time();
+  if (!save.empty() && !save_slab()) return 2;
 
   const long de_before = s.step_count();
   const cp::CouplingTimers before = coupled.timers();
