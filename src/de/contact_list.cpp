@@ -37,20 +37,22 @@ void ContactList::rebuild(std::vector<Index>&& new_a, std::vector<Index>&& new_b
   torque_b.assign(n, Vec3::Zero());
 }
 
+void build_rows(const std::vector<Index>& a, Index particle_count, std::vector<Index>& first) {
+  first.assign(static_cast<std::size_t>(particle_count) + 1, 0);
+  for (Index i : a) ++first[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
+}
+
 void ContactAdjacency::build(const ContactList& contacts, Index particle_count) {
-  offset.assign(static_cast<std::size_t>(particle_count) + 1, 0);
-  for (Index c = 0; c < contacts.size(); ++c) {
-    ++offset[static_cast<std::size_t>(contacts.a[c]) + 1];
-    ++offset[static_cast<std::size_t>(contacts.b[c]) + 1];
-  }
-  for (std::size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
-  entry.resize(static_cast<std::size_t>(offset.back()));
-  std::vector<Index> fill(offset.begin(), offset.end() - 1);
+  build_rows(contacts.a, particle_count, first);
+  b_offset.assign(static_cast<std::size_t>(particle_count) + 1, 0);
+  for (Index j : contacts.b) ++b_offset[static_cast<std::size_t>(j) + 1];
+  for (std::size_t i = 1; i < b_offset.size(); ++i) b_offset[i] += b_offset[i - 1];
+  b_entry.resize(static_cast<std::size_t>(b_offset.back()));
+  std::vector<Index> fill(b_offset.begin(), b_offset.end() - 1);
   // Contacts in increasing order: each particle's entries come out sorted by contact index.
-  for (Index c = 0; c < contacts.size(); ++c) {
-    entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(contacts.a[c])]++)] = c << 1;
-    entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(contacts.b[c])]++)] = (c << 1) | 1;
-  }
+  for (Index c = 0; c < contacts.size(); ++c)
+    b_entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(contacts.b[static_cast<std::size_t>(c)])]++)] = c;
 }
 
 }  // namespace fedem::de

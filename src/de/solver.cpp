@@ -113,6 +113,7 @@ void Solver::rebuild_neighbors() {
     }
   }
   wall_pairs_.rebuild(std::move(wa), std::move(wb));
+  build_rows(wall_pairs_.a, n, wall_first_);
   position_at_build_ = particles_.position;
   wall_point_at_build_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_point_at_build_[w] = walls_[w].point;
@@ -164,82 +165,83 @@ void Solver::begin_step() {
 
 template <Rolling R>
 void Solver::compute_pair_forces() {
+  // Row by row: particle i's contacts as A are the contiguous range first[i] .. first[i + 1]
+  // (the list is sorted by (a, b)), so i's data is loaded once per row. Each contact writes
+  // only its own slot: race-free, the same for any thread count.
+  const Index n = particles_.size();
   const Index nc = pairs_.size();
   const ParticleSet& p = particles_;
   const MaterialTable& mats = materials_;
+  const Index* const first = adjacency_.first.data();
+  const Index* const pair_b = pairs_.b.data();
+  const Vec3* const position = p.position.data();
+  const Vec3* const velocity = p.velocity.data();
+  const Vec3* const spin = p.angular_velocity.data();
+  const double* const radius = p.radius.data();
+  const int* const material = p.material.data();
+  ContactHistory* const history = pairs_.history.data();
+  Vec3* const force = pairs_.force.data();
+  Vec3* const torque_a = pairs_.torque_a.data();
+  Vec3* const torque_b = pairs_.torque_b.data();
+  double* const stiffness = pairs_.normal_stiffness.data();
   const double dt = dt_;
   double max_ratio = 0.0;
   Index touching = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMin)
-  for (Index c = 0; c < nc; ++c) {
-    const auto k = static_cast<std::size_t>(c);
-    const auto i = static_cast<std::size_t>(pairs_.a[k]);
-    const auto j = static_cast<std::size_t>(pairs_.b[k]);
-    const Vec3 d = p.position[i] - p.position[j];
-    const double ri = p.radius[i], rj = p.radius[j];
-    const double dist2 = d.squaredNorm();
-    const double reach = ri + rj;
-    if (dist2 >= reach * reach) {  // not touching: the contact ends and forgets its history
-      if (pairs_.normal_stiffness[k] != 0.0) {  // outputs already zero if it ended earlier
-        pairs_.history[k] = ContactHistory{};
-        pairs_.force[k].setZero();
-        pairs_.torque_a[k].setZero();
-        pairs_.torque_b[k].setZero();
-        pairs_.normal_stiffness[k] = 0.0;
+  for (Index ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const Vec3 xi = position[i], vi = velocity[i], wa = spin[i];
+    const double ri = radius[i];
+    const int mi = material[i];
+    const double ei = mats[mi].young_modulus;
+    for (Index c = first[i]; c < first[i + 1]; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      const auto j = static_cast<std::size_t>(pair_b[k]);
+      const Vec3 d = xi - position[j];
+      const double rj = radius[j];
+      const double dist2 = d.squaredNorm();
+      const double reach = ri + rj;
+      if (dist2 >= reach * reach) {  // not touching: the contact ends and forgets its history
+        if (stiffness[k] != 0.0) {   // outputs already zero if it ended earlier
+          history[k] = ContactHistory{};
+          force[k].setZero();
+          torque_a[k].setZero();
+          torque_b[k].setZero();
+          stiffness[k] = 0.0;
+        }
+        continue;
       }
-      continue;
+      // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
+      // threshold; guard the division anyway so that case reports instead of making NaNs.
+      const double inv_dist = 1.0 / std::max(std::sqrt(dist2), 1e-300);
+      const double dist = dist2 * inv_dist;
+      const Vec3 nrm = d * inv_dist;  // from B (j) to A (i)
+      const double overlap = reach - dist;
+      const Vec3 arm_a = -(ri - 0.5 * overlap) * nrm;  // contact point − x_A
+      const Vec3 arm_b = (rj - 0.5 * overlap) * nrm;   // contact point − x_B
+      const Vec3& wb = spin[j];
+      ContactGeometry g;
+      g.normal = nrm;
+      g.overlap = overlap;
+      g.relative_velocity = (vi + wa.cross(arm_a)) - (velocity[j] + wb.cross(arm_b));
+      g.relative_spin = wa - wb;
+      g.mean_spin_normal = 0.5 * (wa + wb).dot(nrm);
+      g.mean_radius = 0.5 * reach;
+      const int mj = material[j];
+      const PairParameters& pp = mats.pair(mi, mj);
+      const ContactParameters cp = make_contact_parameters(ei, ri, mats[mj].young_modulus, rj, pp.stiffness_ratio,
+                                                           pp.friction, pp.rolling_stiffness, pp.rolling_limit);
+      const ContactResponse out = contact_law<R>(g, cp, history[k], dt);
+      force[k] = out.force;
+      torque_a[k] = arm_a.cross(out.force) + out.moment;
+      torque_b[k] = arm_b.cross(-out.force) - out.moment;
+      stiffness[k] = cp.kn;
+      max_ratio = std::max(max_ratio, overlap / std::min(ri, rj));
+      ++touching;
     }
-    // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
-    // threshold; guard the division anyway so that case reports instead of making NaNs.
-    const double inv_dist = 1.0 / std::max(std::sqrt(dist2), 1e-300);
-    const double dist = dist2 * inv_dist;
-    const Vec3 n = d * inv_dist;  // from B (j) to A (i)
-    const double overlap = reach - dist;
-    const Vec3 arm_a = -(ri - 0.5 * overlap) * n;  // contact point − x_A
-    const Vec3 arm_b = (rj - 0.5 * overlap) * n;   // contact point − x_B
-    const Vec3& wa = p.angular_velocity[i];
-    const Vec3& wb = p.angular_velocity[j];
-    ContactGeometry g;
-    g.normal = n;
-    g.overlap = overlap;
-    g.relative_velocity = (p.velocity[i] + wa.cross(arm_a)) - (p.velocity[j] + wb.cross(arm_b));
-    g.relative_spin = wa - wb;
-    g.mean_spin_normal = 0.5 * (wa + wb).dot(n);
-    g.mean_radius = 0.5 * reach;
-    const PairParameters& pp = mats.pair(p.material[i], p.material[j]);
-    const ContactParameters cp = make_contact_parameters(mats[p.material[i]].young_modulus, ri,
-                                                         mats[p.material[j]].young_modulus, rj, pp.stiffness_ratio,
-                                                         pp.friction, pp.rolling_stiffness, pp.rolling_limit);
-    const ContactResponse out = contact_law<R>(g, cp, pairs_.history[k], dt);
-    pairs_.force[k] = out.force;
-    pairs_.torque_a[k] = arm_a.cross(out.force) + out.moment;
-    pairs_.torque_b[k] = arm_b.cross(-out.force) - out.moment;
-    pairs_.normal_stiffness[k] = cp.kn;
-    max_ratio = std::max(max_ratio, overlap / std::min(ri, rj));
-    ++touching;
   }
   stats_.max_overlap_ratio = max_ratio;
   stats_.pair_contacts = touching;
-
-  // Second pass: each particle sums its contacts in contact order (race-free, deterministic).
-  const Index n = p.size();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (Index i = 0; i < n; ++i) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (Index e = adjacency_.offset[static_cast<std::size_t>(i)]; e < adjacency_.offset[static_cast<std::size_t>(i) + 1]; ++e) {
-      const Index code = adjacency_.entry[static_cast<std::size_t>(e)];
-      const auto c = static_cast<std::size_t>(code >> 1);
-      if (code & 1) {
-        f -= pairs_.force[c];
-        t += pairs_.torque_b[c];
-      } else {
-        f += pairs_.force[c];
-        t += pairs_.torque_a[c];
-      }
-    }
-    particles_.force[static_cast<std::size_t>(i)] = f;
-    particles_.torque[static_cast<std::size_t>(i)] = t;
-  }
 }
 
 template <Rolling R, bool Finite>
@@ -292,7 +294,8 @@ void Solver::compute_wall_forces() {
   stats_.max_overlap_ratio = max_ratio;
   stats_.wall_contacts = touching;
 
-  // Serial scatter in contact order: wall contacts are a surface layer, few beside the pairs.
+  // Wall totals, serial in contact order: wall contacts are a surface layer, few beside the
+  // pairs. (The particles' share is added per particle in gather_forces.)
   for (Wall& w : walls_) {
     w.force.setZero();
     w.contact_stiffness = 0.0;
@@ -301,17 +304,51 @@ void Solver::compute_wall_forces() {
   for (Index c = 0; c < nc; ++c) {
     const auto k = static_cast<std::size_t>(c);
     if (wall_pairs_.normal_stiffness[k] <= 0.0) continue;
-    const auto i = static_cast<std::size_t>(wall_pairs_.a[k]);
     Wall& w = walls_[static_cast<std::size_t>(wall_pairs_.b[k])];
-    particles_.force[i] += wall_pairs_.force[k];
-    particles_.torque[i] += wall_pairs_.torque_a[k];
     w.force -= wall_pairs_.force[k];
     w.contact_stiffness += wall_pairs_.normal_stiffness[k];
     ++w.contact_count;
   }
 }
 
-void Solver::compute_forces() {
+/// Particle i's resultant, its contacts summed in contact order (race-free, deterministic):
+/// first those where it is B (they precede its own row in the (a, b)-sorted list), then its
+/// row as A, then its wall contacts.
+inline void Solver::gather_particle(std::size_t i, Vec3& f, Vec3& t) const {
+  f = Vec3::Zero();
+  t = Vec3::Zero();
+  const Index* const b_entry = adjacency_.b_entry.data();
+  for (Index e = adjacency_.b_offset[i]; e < adjacency_.b_offset[i + 1]; ++e) {
+    const auto c = static_cast<std::size_t>(b_entry[e]);
+    f -= pairs_.force[c];
+    t += pairs_.torque_b[c];
+  }
+  for (Index c = adjacency_.first[i]; c < adjacency_.first[i + 1]; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    f += pairs_.force[k];
+    t += pairs_.torque_a[k];
+  }
+  for (Index c = wall_first_[i]; c < wall_first_[i + 1]; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    if (wall_pairs_.normal_stiffness[k] <= 0.0) continue;
+    f += wall_pairs_.force[k];
+    t += wall_pairs_.torque_a[k];
+  }
+}
+
+void Solver::gather_forces() {
+  const Index n = particles_.size();
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (Index ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    Vec3 f, t;
+    gather_particle(i, f, t);
+    particles_.force[i] = f;
+    particles_.torque[i] = t;
+  }
+}
+
+void Solver::compute_contact_forces() {
   if (rolling_) {
     compute_pair_forces<Rolling::kOn>();
     if (finite_walls_) compute_wall_forces<Rolling::kOn, true>();
@@ -323,50 +360,86 @@ void Solver::compute_forces() {
   }
 }
 
-void Solver::integrate() {
-  const Index n = particles_.size();
+void Solver::compute_forces() {
+  compute_contact_forces();
+  gather_forces();
+}
+
+/// Cundall-damped leapfrog of particle i under the resultant contact force f and moment t
+/// (gravity added here); updates the step's reductions.
+inline void Solver::integrate_particle(std::size_t i, const Vec3& f_contact, const Vec3& t, StepChecks& checks) {
   ParticleSet& p = particles_;
   const double dt = dt_;
   const double lambda = settings_.local_damping;
-  const Vec3 g = settings_.gravity;
-  double max_travel2 = max_travel2_;
-  double max_step_ratio = 0.0;
+  if (p.flags[i] & kFixed) {  // kinematic: moves with its prescribed velocity
+    p.position[i] += dt * p.velocity[i];
+  } else {
+    const double inv_m = 1.0 / p.mass[i];
+    const double inv_i = 1.0 / p.inertia[i];
+    const Vec3 f = f_contact + p.mass[i] * settings_.gravity;
+    const Vec3 v_mid = p.velocity[i] + (0.5 * dt * inv_m) * f;
+    p.velocity[i] += (dt * inv_m) * damp(f, v_mid, lambda);
+    const Vec3 w_mid = p.angular_velocity[i] + (0.5 * dt * inv_i) * t;
+    p.angular_velocity[i] += (dt * inv_i) * damp(t, w_mid, lambda);
+    p.position[i] += dt * p.velocity[i];
+  }
+  const double v2 = p.velocity[i].squaredNorm();
+  checks.bad |= !std::isfinite(v2 + p.position[i].squaredNorm() + p.angular_velocity[i].squaredNorm());
+  checks.max_step_ratio = std::max(checks.max_step_ratio, std::sqrt(v2) * dt / p.radius[i]);
+  checks.max_travel2 = std::max(checks.max_travel2, (p.position[i] - position_at_build_[i]).squaredNorm());
+}
+
+void Solver::integrate() {
+  const Index n = particles_.size();
+  double max_travel2 = max_travel2_, max_step_ratio = 0.0;
   int bad = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_travel2, max_step_ratio) reduction(| : bad) if (n > kParallelMin)
   for (Index ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    if (p.flags[i] & kFixed) {  // kinematic: moves with its prescribed velocity
-      p.position[i] += dt * p.velocity[i];
-    } else {
-      const double inv_m = 1.0 / p.mass[i];
-      const double inv_i = 1.0 / p.inertia[i];
-      const Vec3 f = p.force[i] + p.mass[i] * g;
-      const Vec3 v_mid = p.velocity[i] + (0.5 * dt * inv_m) * f;
-      p.velocity[i] += (dt * inv_m) * damp(f, v_mid, lambda);
-      const Vec3& t = p.torque[i];
-      const Vec3 w_mid = p.angular_velocity[i] + (0.5 * dt * inv_i) * t;
-      p.angular_velocity[i] += (dt * inv_i) * damp(t, w_mid, lambda);
-      p.position[i] += dt * p.velocity[i];
-    }
-    const double v2 = p.velocity[i].squaredNorm();
-    bad |= !std::isfinite(v2 + p.position[i].squaredNorm() + p.angular_velocity[i].squaredNorm());
-    max_step_ratio = std::max(max_step_ratio, std::sqrt(v2) * dt / p.radius[i]);
-    max_travel2 = std::max(max_travel2, (p.position[i] - position_at_build_[i]).squaredNorm());
+    StepChecks checks{max_travel2, max_step_ratio, bad};
+    integrate_particle(i, particles_.force[i], particles_.torque[i], checks);
+    max_travel2 = checks.max_travel2;
+    max_step_ratio = checks.max_step_ratio;
+    bad = checks.bad;
   }
-  max_travel2_ = max_travel2;
-  time_ += dt;
+  finish_step({max_travel2, max_step_ratio, bad});
+}
+
+void Solver::gather_and_integrate() {
+  const Index n = particles_.size();
+  double max_travel2 = max_travel2_, max_step_ratio = 0.0;
+  int bad = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_travel2, max_step_ratio) reduction(| : bad) if (n > kParallelMin)
+  for (Index ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    Vec3 f, t;
+    gather_particle(i, f, t);
+    particles_.force[i] = f;
+    particles_.torque[i] = t;
+    StepChecks checks{max_travel2, max_step_ratio, bad};
+    integrate_particle(i, f, t, checks);
+    max_travel2 = checks.max_travel2;
+    max_step_ratio = checks.max_step_ratio;
+    bad = checks.bad;
+  }
+  finish_step({max_travel2, max_step_ratio, bad});
+}
+
+void Solver::finish_step(const StepChecks& checks) {
+  max_travel2_ = checks.max_travel2;
+  time_ += dt_;
   ++steps_;
 
-  if (bad) fail("a particle position or velocity is not finite");
+  if (checks.bad) fail("a particle position or velocity is not finite");
   if (stats_.max_overlap_ratio > settings_.max_overlap_ratio) {
     std::ostringstream s;
     s << "a contact overlap reached " << 100.0 * stats_.max_overlap_ratio << " % of the smaller radius (limit "
       << 100.0 * settings_.max_overlap_ratio << " %)";
     fail(s.str());
   }
-  if (max_step_ratio > settings_.max_step_travel_ratio) {
+  if (checks.max_step_ratio > settings_.max_step_travel_ratio) {
     std::ostringstream s;
-    s << "kinetic energy runaway: a particle moves " << max_step_ratio << " radii per step (limit "
+    s << "kinetic energy runaway: a particle moves " << checks.max_step_ratio << " radii per step (limit "
       << settings_.max_step_travel_ratio << ")";
     fail(s.str());
   }
@@ -392,9 +465,11 @@ void Solver::advance_walls() {
 }
 
 void Solver::step() {
+  // compute_forces() + integrate() with the per-particle gather fused into the integration
+  // (one pass over the particles instead of two; the same operations in the same order).
   begin_step();
-  compute_forces();
-  integrate();
+  compute_contact_forces();
+  gather_and_integrate();
   advance_walls();
 }
 

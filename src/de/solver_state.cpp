@@ -53,6 +53,7 @@ void Solver::restore_state(const SolverState& s) {
   max_travel2_ = s.max_travel2;
   stats_ = s.statistics;
   adjacency_.build(pairs_, particles_.size());
+  build_rows(wall_pairs_.a, particles_.size(), wall_first_);
   initialized_ = true;
 }
 

@@ -32,11 +32,17 @@ struct ContactList {
   void rebuild(std::vector<Index>&& new_a, std::vector<Index>&& new_b);
 };
 
-/// For each particle, the contacts that touch it (CSR), so per-particle sums run in a fixed
-/// order: entry = (contact << 1) | side, side 0 when the particle is A, 1 when it is B.
+/// Contacts sorted by (a, b) make the contacts in which particle i is A the contiguous range
+/// [first[i], first[i + 1]): fill `first` (size particle_count + 1) from the sorted `a`.
+void build_rows(const std::vector<Index>& a, Index particle_count, std::vector<Index>& first);
+
+/// For each particle, the contacts that touch it (CSR), so per-particle work runs in a fixed
+/// order: as A, the contiguous row [first[i], first[i + 1]); as B, the contacts
+/// b_entry[b_offset[i] .. b_offset[i + 1]), in increasing contact order.
 struct ContactAdjacency {
-  std::vector<Index> offset;  ///< size particles + 1
-  std::vector<Index> entry;
+  std::vector<Index> first;     ///< size particles + 1
+  std::vector<Index> b_offset;  ///< size particles + 1
+  std::vector<Index> b_entry;   ///< contact indices
 
   void build(const ContactList& contacts, Index particle_count);
 };

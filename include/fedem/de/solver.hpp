@@ -104,8 +104,20 @@ class Solver {
   void restore_state(const SolverState& state);
 
  private:
+  /// Reductions of the integration pass.
+  struct StepChecks {
+    double max_travel2;     // max |x − x_build|² [m²]
+    double max_step_ratio;  // max |v| Δt / r
+    int bad;                // a non-finite state
+  };
   template <Rolling R> void compute_pair_forces();
   template <Rolling R, bool Finite> void compute_wall_forces();  // Finite: some wall has an extent
+  void compute_contact_forces();
+  void gather_particle(std::size_t i, Vec3& f, Vec3& t) const;
+  void gather_forces();
+  void integrate_particle(std::size_t i, const Vec3& f_contact, const Vec3& t, StepChecks& checks);
+  void gather_and_integrate();
+  void finish_step(const StepChecks& checks);
   void rebuild_neighbors();
   void update_time_step();
   [[noreturn]] void fail(const std::string& symptom) const;
@@ -119,6 +131,7 @@ class Solver {
   ContactList pairs_;
   ContactList wall_pairs_;
   ContactAdjacency adjacency_;
+  std::vector<Index> wall_first_;  // wall contacts of particle i: wall_first_[i] .. wall_first_[i + 1]
   std::vector<Vec3> position_at_build_;
   std::vector<Vec3> wall_point_at_build_;
   std::vector<Index> build_a_, build_b_;

@@ -63,16 +63,19 @@ TEST(ContactAdjacency, ListsEachParticlesContactsInContactOrder) {
   list.rebuild({0, 0, 1, 2}, {1, 3, 3, 3});
   ContactAdjacency adj;
   adj.build(list, 5);
-  ASSERT_EQ(adj.offset.size(), 6u);
-  auto entries = [&](Index i) {
-    return std::vector<Index>(adj.entry.begin() + adj.offset[static_cast<std::size_t>(i)],
-                              adj.entry.begin() + adj.offset[static_cast<std::size_t>(i) + 1]);
+  // As A: contiguous rows of the (a, b)-sorted list.
+  EXPECT_EQ(adj.first, (std::vector<Index>{0, 2, 3, 4, 4, 4}));
+  // As B: contact indices in increasing order.
+  ASSERT_EQ(adj.b_offset.size(), 6u);
+  auto as_b = [&](Index i) {
+    return std::vector<Index>(adj.b_entry.begin() + adj.b_offset[static_cast<std::size_t>(i)],
+                              adj.b_entry.begin() + adj.b_offset[static_cast<std::size_t>(i) + 1]);
   };
-  EXPECT_EQ(entries(0), (std::vector<Index>{0 << 1, 1 << 1}));
-  EXPECT_EQ(entries(1), (std::vector<Index>{(0 << 1) | 1, 2 << 1}));
-  EXPECT_EQ(entries(2), (std::vector<Index>{3 << 1}));
-  EXPECT_EQ(entries(3), (std::vector<Index>{(1 << 1) | 1, (2 << 1) | 1, (3 << 1) | 1}));
-  EXPECT_TRUE(entries(4).empty());
+  EXPECT_TRUE(as_b(0).empty());
+  EXPECT_EQ(as_b(1), (std::vector<Index>{0}));
+  EXPECT_TRUE(as_b(2).empty());
+  EXPECT_EQ(as_b(3), (std::vector<Index>{1, 2, 3}));
+  EXPECT_TRUE(as_b(4).empty());
 }
 
 TEST(ContactList, RebuildKeepsTheStiffnessOfTheLastEvaluationForSurvivingPairs) {
