@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <random>
 
@@ -123,7 +124,9 @@ int main(int argc, char** argv) {
 
   const long rebuilds_before = s.rebuild_count();
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();  // process CPU time, all threads: robust on a shared machine
   s.run(steps);
+  const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto& st = s.contact_statistics();
   const double n = static_cast<double>(s.particles().size());
@@ -131,10 +134,10 @@ int main(int argc, char** argv) {
       "{\"benchmark\":\"de_bed\",\"particles\":%d,\"threads\":%d,\"steps\":%ld,\"dt\":%.6e,\"contacts\":%d,"
       "\"wall_contacts\":%d,\"coordination\":%.3f,\"unbalanced_force_ratio\":%.4e,\"rebuilds\":%ld,"
       "\"settle_steps\":%ld,\"settle_seconds\":%.2f,\"seconds\":%.4f,\"seconds_per_step\":%.6e,"
-      "\"particle_steps_per_second\":%.4e,\"state_checksum\":\"%016llx\"}\n",
+      "\"particle_steps_per_second\":%.4e,\"cpu_seconds_per_step\":%.6e,\"state_checksum\":\"%016llx\"}\n",
       s.particles().size(), threads, steps, dt, st.pair_contacts, st.wall_contacts, s.coordination_number(),
       s.unbalanced_force_ratio(), s.rebuild_count() - rebuilds_before, s.step_count() - steps, prep_seconds, seconds,
-      seconds / static_cast<double>(steps), n * static_cast<double>(steps) / seconds,
+      seconds / static_cast<double>(steps), n * static_cast<double>(steps) / seconds, cpu_seconds / static_cast<double>(steps),
       static_cast<unsigned long long>(s.state_checksum()));
   return 0;
 }

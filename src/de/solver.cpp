@@ -17,6 +17,21 @@ namespace {
 /// Loops shorter than this run on one thread: below it the fork/join of a parallel region costs
 /// more than the work it shares (results are the same either way).
 constexpr fedem::Index kParallelMin = 4096;
+/// The same for loops over contacts: a contact costs several particle updates.
+constexpr fedem::Index kParallelMinContacts = 1024;
+
+/// Rows [lo, hi) of thread t of nt for a CSR row split `first` (size n + 1): each thread gets
+/// about the same number of contacts, since a row costs its contact count. Every row is
+/// computed the same way whatever the split, so results do not depend on it.
+inline std::pair<fedem::Index, fedem::Index> balanced_rows(const fedem::Index* first, fedem::Index n, int t, int nt) {
+  const auto row_at = [&](int k) -> fedem::Index {
+    if (k <= 0) return 0;
+    if (k >= nt) return n;
+    const auto target = static_cast<fedem::Index>(static_cast<long long>(first[n]) * k / nt);
+    return static_cast<fedem::Index>(std::lower_bound(first, first + n, target) - first);
+  };
+  return {row_at(t), row_at(t + 1)};
+}
 
 inline double sign(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
 
@@ -187,57 +202,64 @@ void Solver::compute_pair_forces() {
   const double dt = dt_;
   double max_ratio = 0.0;
   Index touching = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMin)
-  for (Index ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    const Vec3 xi = position[i], vi = velocity[i], wa = spin[i];
-    const double ri = radius[i];
-    const int mi = material[i];
-    const double ei = mats[mi].young_modulus;
-    for (Index c = first[i]; c < first[i + 1]; ++c) {
-      const auto k = static_cast<std::size_t>(c);
-      const auto j = static_cast<std::size_t>(pair_b[k]);
-      const Vec3 d = xi - position[j];
-      const double rj = radius[j];
-      const double dist2 = d.squaredNorm();
-      const double reach = ri + rj;
-      if (dist2 >= reach * reach) {  // not touching: the contact ends and forgets its history
-        if (stiffness[k] != 0.0) {   // outputs already zero if it ended earlier
-          history[k] = ContactHistory{};
-          force[k].setZero();
-          torque_a[k].setZero();
-          torque_b[k].setZero();
-          stiffness[k] = 0.0;
+#pragma omp parallel reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMinContacts)
+  {
+#ifdef _OPENMP
+    const auto [lo, hi] = balanced_rows(first, n, omp_get_thread_num(), omp_get_num_threads());
+#else
+    const auto [lo, hi] = balanced_rows(first, n, 0, 1);
+#endif
+    for (Index ii = lo; ii < hi; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      const Vec3 xi = position[i], vi = velocity[i], wa = spin[i];
+      const double ri = radius[i];
+      const int mi = material[i];
+      const double ei = mats[mi].young_modulus;
+      for (Index c = first[i]; c < first[i + 1]; ++c) {
+        const auto k = static_cast<std::size_t>(c);
+        const auto j = static_cast<std::size_t>(pair_b[k]);
+        const Vec3 d = xi - position[j];
+        const double rj = radius[j];
+        const double dist2 = d.squaredNorm();
+        const double reach = ri + rj;
+        if (dist2 >= reach * reach) {  // not touching: the contact ends and forgets its history
+          if (stiffness[k] != 0.0) {   // outputs already zero if it ended earlier
+            history[k] = ContactHistory{};
+            force[k].setZero();
+            torque_a[k].setZero();
+            torque_b[k].setZero();
+            stiffness[k] = 0.0;
+          }
+          continue;
         }
-        continue;
+        // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
+        // threshold; guard the division anyway so that case reports instead of making NaNs.
+        const double inv_dist = 1.0 / std::max(std::sqrt(dist2), 1e-300);
+        const double dist = dist2 * inv_dist;
+        const Vec3 nrm = d * inv_dist;  // from B (j) to A (i)
+        const double overlap = reach - dist;
+        const Vec3 arm_a = -(ri - 0.5 * overlap) * nrm;  // contact point − x_A
+        const Vec3 arm_b = (rj - 0.5 * overlap) * nrm;   // contact point − x_B
+        const Vec3& wb = spin[j];
+        ContactGeometry g;
+        g.normal = nrm;
+        g.overlap = overlap;
+        g.relative_velocity = (vi + wa.cross(arm_a)) - (velocity[j] + wb.cross(arm_b));
+        g.relative_spin = wa - wb;
+        g.mean_spin_normal = 0.5 * (wa + wb).dot(nrm);
+        g.mean_radius = 0.5 * reach;
+        const int mj = material[j];
+        const PairParameters& pp = mats.pair(mi, mj);
+        const ContactParameters cp = make_contact_parameters(ei, ri, mats[mj].young_modulus, rj, pp.stiffness_ratio,
+                                                             pp.friction, pp.rolling_stiffness, pp.rolling_limit);
+        const ContactResponse out = contact_law<R>(g, cp, history[k], dt);
+        force[k] = out.force;
+        torque_a[k] = arm_a.cross(out.force) + out.moment;
+        torque_b[k] = arm_b.cross(-out.force) - out.moment;
+        stiffness[k] = cp.kn;
+        max_ratio = std::max(max_ratio, overlap / std::min(ri, rj));
+        ++touching;
       }
-      // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
-      // threshold; guard the division anyway so that case reports instead of making NaNs.
-      const double inv_dist = 1.0 / std::max(std::sqrt(dist2), 1e-300);
-      const double dist = dist2 * inv_dist;
-      const Vec3 nrm = d * inv_dist;  // from B (j) to A (i)
-      const double overlap = reach - dist;
-      const Vec3 arm_a = -(ri - 0.5 * overlap) * nrm;  // contact point − x_A
-      const Vec3 arm_b = (rj - 0.5 * overlap) * nrm;   // contact point − x_B
-      const Vec3& wb = spin[j];
-      ContactGeometry g;
-      g.normal = nrm;
-      g.overlap = overlap;
-      g.relative_velocity = (vi + wa.cross(arm_a)) - (velocity[j] + wb.cross(arm_b));
-      g.relative_spin = wa - wb;
-      g.mean_spin_normal = 0.5 * (wa + wb).dot(nrm);
-      g.mean_radius = 0.5 * reach;
-      const int mj = material[j];
-      const PairParameters& pp = mats.pair(mi, mj);
-      const ContactParameters cp = make_contact_parameters(ei, ri, mats[mj].young_modulus, rj, pp.stiffness_ratio,
-                                                           pp.friction, pp.rolling_stiffness, pp.rolling_limit);
-      const ContactResponse out = contact_law<R>(g, cp, history[k], dt);
-      force[k] = out.force;
-      torque_a[k] = arm_a.cross(out.force) + out.moment;
-      torque_b[k] = arm_b.cross(-out.force) - out.moment;
-      stiffness[k] = cp.kn;
-      max_ratio = std::max(max_ratio, overlap / std::min(ri, rj));
-      ++touching;
     }
   }
   stats_.max_overlap_ratio = max_ratio;
@@ -252,7 +274,7 @@ void Solver::compute_wall_forces() {
   const double dt = dt_;
   double max_ratio = stats_.max_overlap_ratio;
   Index touching = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMin)
+#pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMinContacts)
   for (Index c = 0; c < nc; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const auto i = static_cast<std::size_t>(wall_pairs_.a[k]);
@@ -314,7 +336,7 @@ void Solver::compute_wall_forces() {
 /// Particle i's resultant, its contacts summed in contact order (race-free, deterministic):
 /// first those where it is B (they precede its own row in the (a, b)-sorted list), then its
 /// row as A, then its wall contacts.
-inline void Solver::gather_particle(std::size_t i, Vec3& f, Vec3& t) const {
+[[gnu::always_inline]] inline void Solver::gather_particle(std::size_t i, Vec3& f, Vec3& t) const {
   f = Vec3::Zero();
   t = Vec3::Zero();
   const Index* const b_entry = adjacency_.b_entry.data();
@@ -367,7 +389,7 @@ void Solver::compute_forces() {
 
 /// Cundall-damped leapfrog of particle i under the resultant contact force f and moment t
 /// (gravity added here); updates the step's reductions.
-inline void Solver::integrate_particle(std::size_t i, const Vec3& f_contact, const Vec3& t, StepChecks& checks) {
+[[gnu::always_inline]] inline void Solver::integrate_particle(std::size_t i, const Vec3& f_contact, const Vec3& t, StepChecks& checks) {
   ParticleSet& p = particles_;
   const double dt = dt_;
   const double lambda = settings_.local_damping;
