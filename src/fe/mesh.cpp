@@ -75,4 +75,33 @@ std::vector<ExteriorFace> exterior_faces(const Mesh& mesh) {
   return out;
 }
 
+void append_mesh(Mesh& into, const Mesh& part, const std::string& prefix) {
+  const Index node_base = into.node_count(), element_base = into.element_count();
+  into.nodes.insert(into.nodes.end(), part.nodes.begin(), part.nodes.end());
+  for (Hex8 e : part.elements) {
+    for (Index& n : e) n += node_base;
+    into.elements.push_back(e);
+  }
+  // A mesh without member tags gets kNone for all its elements before the new ones are added.
+  into.member.resize(static_cast<std::size_t>(element_base), MemberTag::kNone);
+  into.member_index.resize(static_cast<std::size_t>(element_base), -1);
+  for (Index e = 0; e < part.element_count(); ++e) {
+    const auto k = static_cast<std::size_t>(e);
+    into.member.push_back(k < part.member.size() ? part.member[k] : MemberTag::kNone);
+    into.member_index.push_back(k < part.member_index.size() ? part.member_index[k] : -1);
+  }
+  for (const auto& [name, nodes] : part.node_sets) {
+    std::vector<Index>& set = into.node_sets[prefix + name];
+    for (Index n : nodes) set.push_back(n + node_base);
+  }
+  for (const auto& [name, elements] : part.element_sets) {
+    std::vector<Index>& set = into.element_sets[prefix + name];
+    for (Index e : elements) set.push_back(e + element_base);
+  }
+  std::string whole = prefix;
+  if (!whole.empty() && whole.back() == '.') whole.pop_back();
+  std::vector<Index>& all = into.element_sets[whole];
+  for (Index e = 0; e < part.element_count(); ++e) all.push_back(e + element_base);
+}
+
 }  // namespace fedem::fe

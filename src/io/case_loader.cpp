@@ -524,8 +524,18 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       gp.elements_along = g["elements_along"].as<int>();
       gp.elements_through_thickness = g["elements_through_thickness"].as<int>();
       gp.origin = vec(g["origin"]);
+      if (const YAML::Node ly = g["layers"])
+        for (std::size_t k = 0; k < ly.size(); ++k) m.layer_offsets.push_back(vec(ly[k]["offset"]));
       try {
-        m.mesh = fe::make_geogrid(gp);
+        if (m.layer_offsets.empty()) {
+          m.mesh = fe::make_geogrid(gp);
+        } else {
+          for (std::size_t k = 0; k < m.layer_offsets.size(); ++k) {
+            fe::GeogridParams layer = gp;
+            layer.origin = gp.origin + m.layer_offsets[k];
+            fe::append_mesh(m.mesh, fe::make_geogrid(layer), "layer" + std::to_string(k) + ".");
+          }
+        }
       } catch (const InputError& e) {
         rep.fail(g, "fe.geogrid", e.what());
       }
@@ -569,7 +579,23 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
   if (const YAML::Node cp = root["coupling"]) {
     if (!c.sample || !c.mesh) rep.fail(cp, "coupling", "coupling needs both sample and fe");
     if (!c.materials.interface) rep.fail(mats, "materials.interface", "a coupled case needs materials.interface");
-    rep.fail(cp, "coupling", "coupled cases need the coupled stepper, which this build does not have yet");
+    scene::CouplingSpec spec;
+    spec.n_substeps = cp["n_substeps"].as<int>();
+    spec.fe_time_step_safety = cp["fe_time_step_safety"].as<double>();
+    spec.clear_overlaps = cp["clear_overlaps"].as<bool>();
+    c.coupling = spec;
+  } else if (c.sample && c.mesh) {
+    rep.fail(root, "coupling", "a case with both a sample and an fe mesh is coupled: add a coupling section");
+  }
+  if (const YAML::Node ft = root["footing"]) {
+    scene::FootingSpec spec;
+    spec.wall = ft["wall"].as<std::string>();
+    for (std::size_t k = 0; k < c.walls.size(); ++k)
+      if (c.walls[k].wall.name == spec.wall) spec.wall_index = static_cast<int>(k);
+    if (spec.wall_index < 0) rep.fail(ft["wall"], "footing.wall", "no wall named '" + spec.wall + "'");
+    if (!(c.walls[static_cast<std::size_t>(spec.wall_index)].wall.area > 0.0))
+      rep.fail(ft["wall"], "footing.wall", "the footing wall '" + spec.wall + "' needs an area (its base, for the pressure)");
+    c.footing = spec;
   }
   if (!c.sample && !c.mesh) rep.fail(root, "sample", "a case needs a sample, an fe mesh, or both");
   // stages
@@ -613,8 +639,19 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
         s.prescribe.push_back({set, vec(pr[j]["displacement"]), pr[j]["speed"].as<double>()});
       }
     }
-    if (const YAML::Node ft = n["footing"])
-      rep.fail(ft, p + ".footing", "the footing protocol is not available in this build yet");
+    if (const YAML::Node ft = n["footing"]) {
+      if (!c.footing) rep.fail(ft, p + ".footing", "a footing action needs a footing section naming its wall");
+      scene::FootingAction a;
+      if (ft["pressure"]) a.pressure = ft["pressure"].as<double>();
+      if (ft["velocity"]) a.velocity = ft["velocity"].as<double>();
+      if (ft["settlement"]) a.settlement = ft["settlement"].as<double>();
+      if (a.pressure.has_value() == a.velocity.has_value())
+        rep.fail(ft, p + ".footing", "give exactly one of pressure and velocity");
+      if (a.settlement && !a.velocity) rep.fail(ft["settlement"], p + ".footing.settlement", "a settlement target needs a velocity");
+      if (a.settlement && !(*a.velocity > 0.0))
+        rep.fail(ft["velocity"], p + ".footing.velocity", "must be > 0 (into the soil) to reach a settlement target");
+      s.footing = a;
+    }
     s.tolerances.unbalanced_force = n["tolerances"]["unbalanced_force"].as<double>();
     s.tolerances.fe_residual = n["tolerances"]["fe_residual"].as<double>();
     s.tolerances.servo_stress = n["tolerances"]["servo_stress"].as<double>();
@@ -646,7 +683,8 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       if (!c.mesh) rep.fail(pf[i], p, "profiles need an fe mesh");
       if (!(vec(pf[i]["direction"]).norm() > 0.0)) rep.fail(pf[i]["direction"], p + ".direction", "must not be zero");
       c.outputs.profiles.push_back({pf[i]["name"].as<std::string>(), vec(pf[i]["point"]),
-                                    vec(pf[i]["direction"]).normalized(), pf[i]["tolerance"].as<double>()});
+                                    vec(pf[i]["direction"]).normalized(), pf[i]["tolerance"].as<double>(),
+                                    pf[i]["quantity"].as<std::string>() == "tension"});
     }
   }
   // references

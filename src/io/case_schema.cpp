@@ -181,6 +181,10 @@ std::vector<KeySpec> build_schema() {
   s.push_back(integer("fe.geogrid.elements_along", D, "4", 1, 1000, "elements along a rib segment"));
   s.push_back(integer("fe.geogrid.elements_through_thickness", D, "1", 1, 1000, "elements through a thickness"));
   s.push_back(vec3("fe.geogrid.origin", D, "[0, 0, 0]", "m", "global position of the grid's local origin"));
+  s.push_back(list("fe.geogrid.layers", O,
+                   "several copies of the grid in one mesh (reinforcement layers); copy k has its node and element "
+                   "sets named `layer<k>.<set>` and an element set `layer<k>`; absent = one grid"));
+  s.push_back(vec3("fe.geogrid.layers[].offset", R, "", "m", "shift of this copy from fe.geogrid.origin"));
   s.push_back(choice("fe.element", D, "standard", "standard|incompatible", "hex8 formulation (incompatible modes for bending)"));
   s.push_back(choice("fe.mass", D, "fictitious", "fictitious|physical", "relaxation masses or physical masses"));
   s.push_back(nonnegative("fe.time_step", D, "0", "s", "FE step; 0 = automatic (see fedem/fe/relaxation_solver.hpp)"));
@@ -197,6 +201,12 @@ std::vector<KeySpec> build_schema() {
   // ---- coupling -----------------------------------------------------------------------------
   s.push_back(section("coupling", O, "FE-DE coupling; needs sample and fe"));
   s.push_back(integer("coupling.n_substeps", D, "0", 0, 1e6, "DE steps per FE step; 0 = the largest stable"));
+  s.push_back(real("coupling.fe_time_step_safety", D, "0.9", "-", 0.0, 1.0, true, false,
+                   "physical FE masses: n Δt_DE ≤ this × the FE step bound"));
+  s.push_back(flag("coupling.clear_overlaps", D, "true",
+                   "remove the sample's spheres that overlap an element of the mesh before the first stage"));
+  s.push_back(section("footing", O, "a rigid footing: one of the walls (give it an extent), driven by stages[].footing"));
+  s.push_back(text("footing.wall", R, "", "name of the wall that is the footing (its normal points into the soil)"));
   // ---- stages -------------------------------------------------------------------------------
   s.push_back(list("stages", R, "the loading stages, run in order"));
   s.push_back(text("stages[].name", R, "", "stage name (output and log)"));
@@ -213,9 +223,12 @@ std::vector<KeySpec> build_schema() {
   s.push_back(text("stages[].prescribe[].set", R, "", "node set (constrained in all components)"));
   s.push_back(vec3("stages[].prescribe[].displacement", R, "", "m", "increment of this stage"));
   s.push_back(positive("stages[].prescribe[].speed", D, ".inf", "m/s", "speed; .inf = in one step"));
-  s.push_back(section("stages[].footing", O, "rigid footing actions (reserved for the footing protocol)"));
-  s.push_back(nonnegative("stages[].footing.pressure", O, "", "Pa", "footing pressure"));
-  s.push_back(real("stages[].footing.velocity", O, "", "m/s", -kInf, kInf, false, false, "footing velocity (downward > 0)"));
+  s.push_back(section("stages[].footing", O, "footing action of the stage: pressure (servo) or velocity; needs footing"));
+  s.push_back(positive("stages[].footing.pressure", O, "", "Pa", "hold this mean contact pressure on the footing base"));
+  s.push_back(real("stages[].footing.velocity", O, "", "m/s", -kInf, kInf, false, false,
+                   "move the footing at this speed along its normal (into the soil > 0)"));
+  s.push_back(positive("stages[].footing.settlement", O, "", "m",
+                       "with velocity: the stage's target settlement increment, then the footing is held"));
   s.push_back(section("stages[].tolerances", D, "the stage is converged when every measure applicable is below its tolerance"));
   s.push_back(positive("stages[].tolerances.unbalanced_force", D, "0.01", "-", "DE unbalanced-force ratio"));
   s.push_back(positive("stages[].tolerances.fe_residual", D, "1e-4", "-", "FE residual ratio"));
@@ -232,8 +245,11 @@ std::vector<KeySpec> build_schema() {
                "time series to record (docs: Time series); [] = every series the scene provides"});
   s.push_back(integer("outputs.every_steps", D, "1000", 1, 1e15, "record interval in steps (and at every stage end)"));
   s.push_back(flag("outputs.snapshots", D, "true", "stage-end snapshots (with stages[].snapshot)"));
-  s.push_back(list("outputs.profiles", O, "FE displacement profiles along a line, at every stage end"));
+  s.push_back(list("outputs.profiles", O, "FE profiles along a line, at every stage end (Figs. 6, 7)"));
   s.push_back(text("outputs.profiles[].name", R, "", "profile name"));
+  s.push_back(choice("outputs.profiles[].quantity", D, "displacement", "displacement|tension",
+                     "displacement: mean nodal displacement at each station of the line; tension: also the mean "
+                     "tensile force P of the longitudinal members at each station's section (P_xx of Fig. 7)"));
   s.push_back(vec3("outputs.profiles[].point", R, "", "m", "a point of the line (reference coordinates)"));
   s.push_back(vec3("outputs.profiles[].direction", R, "", "-", "line direction"));
   s.push_back(positive("outputs.profiles[].tolerance", D, "1e-3", "m", "nodes within this distance of the line"));

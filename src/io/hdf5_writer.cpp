@@ -2,11 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include "detail/hdf5_util.hpp"
 #include "fedem/build_info.hpp"
 #include "fedem/core/error.hpp"
+#include "fedem/fe/section_force.hpp"
 #include "fedem/io/xdmf_writer.hpp"
 
 namespace fedem::io {
@@ -188,6 +190,25 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
       detail::write_doubles(s.get(), "s", sv.data(), sv.size());
       detail::write_doubles(s.get(), "position", pos.data(), pts.size(), 3);
       detail::write_doubles(s.get(), "displacement", disp.data(), pts.size(), 3);
+      if (p.tension) {
+        // Mean tensile force of the longitudinal members at the node plane of each point
+        // (Fig. 7's P_xx); NaN where the plane cuts no longitudinal member.
+        const fe::RelaxationSolver& fe = scene.fe();
+        const fe::ElasticMaterial material(c.materials.structure->young_modulus, c.materials.structure->poisson_ratio,
+                                           c.materials.structure->density);
+        const fe::SectionModel model{fe.mesh(), material, fe.settings().element};
+        std::vector<double> tension;
+        tension.reserve(pts.size());
+        for (const auto& q : pts) {
+          double t = std::numeric_limits<double>::quiet_NaN();
+          try {
+            t = fe::mean_longitudinal_section_force(model, fe.displacements(), {p.point + q.s * p.direction, p.direction});
+          } catch (const InputError&) {
+          }
+          tension.push_back(t);
+        }
+        detail::write_doubles(s.get(), "tension", tension.data(), tension.size());
+      }
       detail::write_attribute(s.get(), "time", r.end_time);
     }
   }

@@ -1,5 +1,6 @@
 #include "fedem/scene/case_description.hpp"
 
+#include <algorithm>
 #include <set>
 
 namespace fedem::scene {
@@ -17,6 +18,10 @@ std::vector<SeriesInfo> available_series(const CaseDescription& c) {
       s.push_back({"wall_" + w.wall.name + "_stress", "Pa", "compressive normal stress on wall " + w.wall.name});
       s.push_back({"wall_" + w.wall.name + "_position", "m", "displacement of wall " + w.wall.name + " along its normal"});
     }
+    if (c.footing) {
+      s.push_back({"footing_pressure", "Pa", "mean contact pressure on the footing base (Fig. 11)"});
+      s.push_back({"footing_settlement", "m", "footing displacement into the soil (Fig. 11)"});
+    }
   }
   if (c.mesh) {
     s.push_back({"fe_residual", "-", "FE residual ratio"});
@@ -29,6 +34,21 @@ std::vector<SeriesInfo> available_series(const CaseDescription& c) {
         // The tensile index test's measures (a generated grid knows its length and width).
         s.push_back({"clamp_strain", "-", "clamp displacement / geogrid length (nominal strain)"});
         s.push_back({"clamp_force_per_width", "N/m", "clamp reaction / geogrid width (force per unit width)"});
+      }
+    }
+    if (c.coupling) {
+      s.push_back({"facet_contacts", "-", "sphere-facet contacts"});
+      if (clamp) {
+        s.push_back({"friction_resistance", "N", "F_f of Eq. 13: soil friction on the grid, against the pull"});
+        s.push_back({"bearing_resistance", "N", "F_bt of Eq. 13: bearing on transverse members, against the pull"});
+      }
+    }
+    if (c.footing && c.mesh) {
+      const std::size_t layers = std::max<std::size_t>(1, c.mesh->layer_offsets.size());
+      for (std::size_t k = 0; k < layers; ++k) {
+        const std::string n = "layer" + std::to_string(k);
+        s.push_back({n + "_max_deflection", "m", "largest vertical displacement magnitude of geogrid " + n + " (Fig. 13a)"});
+        s.push_back({n + "_max_tension", "Pa", "largest element-mean σ_xx of geogrid " + n + " (Fig. 13b)"});
       }
     }
     std::set<std::string> sets;

@@ -2,80 +2,121 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fedem/core/error.hpp"
+#include "fedem/fe/section_force.hpp"
+#include "fedem/scene/mesh_clearance.hpp"
 #include "fedem/scene/sample_generator.hpp"
 #include "fedem/scene/sample_preparation.hpp"
 
 namespace fedem::scene {
 
 Scene::Scene(const CaseDescription& c) : c_(&c) {
-  if (c.sample) {
-    de::SolverSettings s;
-    s.gravity = c.run.gravity;
-    s.local_damping = c.run.local_damping;
-    s.time_step = c.run.time_step;
-    s.time_step_safety = c.run.time_step_safety;
-    s.skin = c.run.skin;
-    de_ = std::make_unique<de::Solver>(s);
-    const int particle = de_->materials().add(*c.materials.particle);
-    const int wall = c.materials.wall ? de_->materials().add(*c.materials.wall) : -1;
-    for (const WallSpec& w : c.walls) {
-      de::Wall copy = w.wall;
-      copy.material = wall;
-      de_->add_wall(copy);
-    }
-    const SampleSpec& sample = *c.sample;
-    if (sample.source == SampleSource::kGenerate && sample.generate->method != PackingMethod::kLattice) {
-      preparation_ = prepare_dense_sample(*sample.generate, *c.materials.particle, c.run, particle, de_->materials(),
-                                          de_->particles());
-    } else if (sample.source == SampleSource::kGenerate) {
-      generate_lattice_sample(*sample.generate, particle, de_->materials(), de_->particles());
-    } else {
-      if (sample.positions.empty() || sample.positions.size() != sample.radii.size())
-        throw InputError(c.source + ": sample.file: the sample's spheres were not read (io::read_sample_data)");
-      de_->particles().reserve(static_cast<Index>(sample.radii.size()));
-      for (std::size_t i = 0; i < sample.radii.size(); ++i)
-        de_->particles().add(sample.positions[i], sample.radii[i], particle, de_->materials());
-    }
-    for (Index i = 0; i < de_->particles().size(); ++i) de_->particles().id[static_cast<std::size_t>(i)] = i;
+  if (c.sample) build_de();
+  if (c.mesh) build_fe();
+  if (de_ && fe_) {
+    // Coupled: the spheres that sit where the structure is are removed, then the coupled
+    // solver initialises the DE solver, builds the facets and chooses both steps.
+    if (c.coupling->clear_overlaps)
+      cleared_ = remove_spheres_overlapping(c.mesh->mesh, de_->materials(), de_->particles());
+    const de::Material& m = *c.materials.interface;
+    coupling::InterfaceMaterial iface{.young_modulus = m.young_modulus,
+                                      .stiffness_ratio = m.stiffness_ratio,
+                                      .friction = m.friction,
+                                      .rolling_stiffness = m.rolling_stiffness,
+                                      .rolling_limit = m.rolling_limit};
+    coupling::CouplingSettings cs;
+    cs.substeps = c.coupling->n_substeps;
+    cs.fe_time_step_safety = c.coupling->fe_time_step_safety;
+    coupled_ = std::make_unique<coupling::CoupledSolver>(*de_, *fe_, iface, cs);
+    coupled_->initialize();
+  } else if (de_) {
     de_->initialize();
-    initial_positions_ = de_->particles().position;
   }
-  if (c.mesh && !c.sample) {
-    const StructureMaterial& m = *c.materials.structure;
-    fe_ = std::make_unique<fe::RelaxationSolver>(c.mesh->mesh, fe::ElasticMaterial(m.young_modulus, m.poisson_ratio, m.density),
-                                                 c.mesh->relaxation);
-    for (const FixedSet& f : c.mesh->fixed) {
-      fe_->constrain(f.set, f.dofs);
-      constrained_sets_.push_back(f.set);
-    }
-    auto ensure = [&](const std::string& set) {
-      if (std::find(constrained_sets_.begin(), constrained_sets_.end(), set) != constrained_sets_.end()) return;
-      fe_->constrain(set, fe::kAllDofs);
-      constrained_sets_.push_back(set);
-    };
-    bool clamp = false;
-    for (const StageSpec& st : c.stages) {
-      for (const PrescribeAction& p : st.prescribe) ensure(p.set);
-      clamp = clamp || st.clamp.has_value();
-    }
-    if (clamp) {
-      ensure(c.mesh->clamp_set);
-      clamp_group_ = group_of(c.mesh->clamp_set);
-      for (const StageSpec& st : c.stages)
-        if (st.clamp) {
-          clamp_direction_ = st.clamp->direction;
-          break;
-        }
-    }
-    for (const LoadedSet& l : c.mesh->loads) {
-      const auto& nodes = c.mesh->mesh.node_sets.at(l.set);
-      const Vec3 share = l.force / static_cast<double>(nodes.size());
-      for (Index n : nodes) fe_->set_nodal_load(n, share);
-    }
+  if (de_) initial_positions_ = de_->particles().position;
+  build_columns();
+}
+
+void Scene::build_de() {
+  const CaseDescription& c = *c_;
+  de::SolverSettings s;
+  s.gravity = c.run.gravity;
+  s.local_damping = c.run.local_damping;
+  s.time_step = c.run.time_step;
+  s.time_step_safety = c.run.time_step_safety;
+  s.skin = c.run.skin;
+  de_ = std::make_unique<de::Solver>(s);
+  const int particle = de_->materials().add(*c.materials.particle);
+  const int wall = c.materials.wall ? de_->materials().add(*c.materials.wall) : -1;
+  for (const WallSpec& w : c.walls) {
+    de::Wall copy = w.wall;
+    copy.material = wall;
+    de_->add_wall(copy);
   }
-  // Columns of the requested series.
+  const SampleSpec& sample = *c.sample;
+  if (sample.source == SampleSource::kGenerate && sample.generate->method != PackingMethod::kLattice) {
+    preparation_ = prepare_dense_sample(*sample.generate, *c.materials.particle, c.run, particle, de_->materials(),
+                                        de_->particles());
+  } else if (sample.source == SampleSource::kGenerate) {
+    generate_lattice_sample(*sample.generate, particle, de_->materials(), de_->particles());
+  } else {
+    if (sample.positions.empty() || sample.positions.size() != sample.radii.size())
+      throw InputError(c.source + ": sample.file: the sample's spheres were not read (io::read_sample_data)");
+    de_->particles().reserve(static_cast<Index>(sample.radii.size()));
+    for (std::size_t i = 0; i < sample.radii.size(); ++i)
+      de_->particles().add(sample.positions[i], sample.radii[i], particle, de_->materials());
+  }
+  for (Index i = 0; i < de_->particles().size(); ++i) de_->particles().id[static_cast<std::size_t>(i)] = i;
+}
+
+void Scene::build_fe() {
+  const CaseDescription& c = *c_;
+  const StructureMaterial& m = *c.materials.structure;
+  fe_ = std::make_unique<fe::RelaxationSolver>(c.mesh->mesh, fe::ElasticMaterial(m.young_modulus, m.poisson_ratio, m.density),
+                                               c.mesh->relaxation);
+  for (const FixedSet& f : c.mesh->fixed) {
+    fe_->constrain(f.set, f.dofs);
+    constrained_sets_.push_back(f.set);
+  }
+  auto ensure = [&](const std::string& set) {
+    if (std::find(constrained_sets_.begin(), constrained_sets_.end(), set) != constrained_sets_.end()) return;
+    fe_->constrain(set, fe::kAllDofs);
+    constrained_sets_.push_back(set);
+  };
+  bool clamp = false;
+  for (const StageSpec& st : c.stages) {
+    for (const PrescribeAction& p : st.prescribe) ensure(p.set);
+    clamp = clamp || st.clamp.has_value();
+  }
+  if (clamp) {
+    ensure(c.mesh->clamp_set);
+    clamp_group_ = group_of(c.mesh->clamp_set);
+    for (const StageSpec& st : c.stages)
+      if (st.clamp) {
+        clamp_direction_ = st.clamp->direction;
+        break;
+      }
+  }
+  for (const LoadedSet& l : c.mesh->loads) {
+    const auto& nodes = c.mesh->mesh.node_sets.at(l.set);
+    const Vec3 share = l.force / static_cast<double>(nodes.size());
+    for (Index n : nodes) fe_->set_nodal_load(n, share);
+  }
+  // Geogrid layers (their element sets `layer<k>`), or the whole mesh as one layer.
+  const fe::Mesh& mesh = c.mesh->mesh;
+  if (c.mesh->layer_offsets.empty()) {
+    std::vector<Index> all(static_cast<std::size_t>(mesh.element_count()));
+    for (Index e = 0; e < mesh.element_count(); ++e) all[static_cast<std::size_t>(e)] = e;
+    layer_elements_.push_back(std::move(all));
+  } else {
+    for (std::size_t k = 0; k < c.mesh->layer_offsets.size(); ++k)
+      layer_elements_.push_back(mesh.element_sets.at("layer" + std::to_string(k)));
+  }
+}
+
+void Scene::build_columns() {
+  const CaseDescription& c = *c_;
   const std::vector<SeriesInfo> all = available_series(c);
   for (const SeriesInfo& s : all) {
     if (!c.outputs.series.empty() && std::find(c.outputs.series.begin(), c.outputs.series.end(), s.name) == c.outputs.series.end())
@@ -92,7 +133,17 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
     else if (n == "clamp_force") col.quantity = Quantity::kClampForce;
     else if (n == "clamp_strain") col.quantity = Quantity::kClampStrain;
     else if (n == "clamp_force_per_width") col.quantity = Quantity::kClampForcePerWidth;
-    else if (n.starts_with("wall_")) {
+    else if (n == "friction_resistance") col.quantity = Quantity::kFriction;
+    else if (n == "bearing_resistance") col.quantity = Quantity::kBearing;
+    else if (n == "facet_contacts") col.quantity = Quantity::kFacetContacts;
+    else if (n == "footing_pressure") col.quantity = Quantity::kFootingPressure;
+    else if (n == "footing_settlement") col.quantity = Quantity::kFootingSettlement;
+    else if (n.starts_with("layer")) {
+      for (std::size_t k = 0; k < layer_elements_.size(); ++k) {
+        if (n == "layer" + std::to_string(k) + "_max_deflection") col = {Quantity::kLayerDeflection, static_cast<int>(k)};
+        if (n == "layer" + std::to_string(k) + "_max_tension") col = {Quantity::kLayerTension, static_cast<int>(k)};
+      }
+    } else if (n.starts_with("wall_")) {
       for (std::size_t w = 0; w < c.walls.size(); ++w) {
         if (n == "wall_" + c.walls[w].wall.name + "_stress") col = {Quantity::kWallStress, static_cast<int>(w)};
         if (n == "wall_" + c.walls[w].wall.name + "_position") col = {Quantity::kWallPosition, static_cast<int>(w)};
@@ -121,6 +172,23 @@ void Scene::start_stage(const StageSpec& stage) {
       w.velocity = a.control == de::WallControl::kVelocity ? a.velocity : Vec3::Zero();
       if (a.control == de::WallControl::kServo) w.target_stress = a.stress;
     }
+    if (stage.footing) {
+      de::Wall& w = de_->walls()[static_cast<std::size_t>(c_->footing->wall_index)];
+      const FootingAction& f = *stage.footing;
+      footing_moving_ = false;
+      if (f.pressure) {
+        w.control = de::WallControl::kServo;
+        w.target_stress = *f.pressure;
+        w.velocity = Vec3::Zero();
+      } else {
+        w.control = de::WallControl::kVelocity;
+        w.velocity = *f.velocity * w.normal;
+        if (f.settlement) {
+          footing_moving_ = true;
+          footing_target_ = footing_settlement() + *f.settlement;
+        }
+      }
+    }
   }
   if (fe_) {
     if (stage.clamp) {
@@ -134,13 +202,42 @@ void Scene::start_stage(const StageSpec& stage) {
   }
 }
 
-void Scene::step() {
-  if (de_) de_->step();
-  else fe_->step();
+long Scene::step() {
+  long taken = 1;
+  if (coupled_) {
+    const long before = de_->step_count();
+    coupled_->step();
+    taken = de_->step_count() - before;
+  } else if (de_) {
+    de_->step();
+  } else {
+    fe_->step();
+  }
+  if (footing_moving_ && footing_settlement() >= footing_target_) {
+    // The settlement increment is reached: hold the footing where it is.
+    de::Wall& w = de_->walls()[static_cast<std::size_t>(c_->footing->wall_index)];
+    w.control = de::WallControl::kFixed;
+    w.velocity = Vec3::Zero();
+    footing_moving_ = false;
+  }
+  return taken;
 }
 
 double Scene::time() const { return de_ ? de_->time() : fe_->time(); }
 long Scene::steps() const { return de_ ? de_->step_count() : fe_->step_count(); }
+
+double Scene::unbalanced_force_ratio() const {
+  if (coupled_) return coupled_->unbalanced_force_ratio();
+  return de_ ? de_->unbalanced_force_ratio() : 0.0;
+}
+
+Index Scene::touching_contacts() const {
+  if (!de_) return 0;
+  const de::ContactStatistics& s = de_->contact_statistics();
+  Index n = s.pair_contacts + s.wall_contacts;
+  if (coupled_) n += static_cast<Index>(coupled_->facet_contacts().size());
+  return n;
+}
 
 double Scene::servo_error() const {
   double e = 0.0;
@@ -150,8 +247,41 @@ double Scene::servo_error() const {
   return e;
 }
 
+double Scene::footing_settlement() const {
+  const de::Wall& w = de_->walls()[static_cast<std::size_t>(c_->footing->wall_index)];
+  return w.displacement.dot(w.normal);
+}
+
+double Scene::layer_deflection(int layer) const {
+  // Largest vertical (z) displacement magnitude over the layer's nodes [m].
+  double d = 0.0;
+  const fe::Mesh& mesh = fe_->mesh();
+  for (Index e : layer_elements_[static_cast<std::size_t>(layer)])
+    for (Index n : mesh.elements[static_cast<std::size_t>(e)]) d = std::max(d, std::abs(fe_->displacement(n).z()));
+  return d;
+}
+
+double Scene::layer_tension(int layer) const {
+  // Largest element-mean σ_xx (tension along the grid's x, across the footing) [Pa].
+  double t = -std::numeric_limits<double>::infinity();
+  for (Index e : layer_elements_[static_cast<std::size_t>(layer)]) {
+    const fe::Hex8GaussStress s = fe_->gauss_stress(e);
+    t = std::max(t, s.row(0).mean());
+  }
+  return std::max(t, 0.0);
+}
+
 void Scene::measure(int stage, std::vector<double>& row) const {
   row.resize(columns_.size());
+  // Eq. 13 split, computed once per row when a column asks for it. The soil resists the pull:
+  // its force on the grid is counted positive against the clamp direction.
+  coupling::ResistanceSplit split;
+  bool split_done = false;
+  auto resistance = [&]() -> const coupling::ResistanceSplit& {
+    if (!split_done) split = coupled_->resistance(-clamp_direction_);
+    split_done = true;
+    return split;
+  };
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     const Column& col = columns_[k];
     double v = 0.0;
@@ -159,7 +289,7 @@ void Scene::measure(int stage, std::vector<double>& row) const {
       case Quantity::kTime: v = time(); break;
       case Quantity::kStage: v = stage; break;
       case Quantity::kSteps: v = static_cast<double>(steps()); break;
-      case Quantity::kUnbalanced: v = de_->unbalanced_force_ratio(); break;
+      case Quantity::kUnbalanced: v = unbalanced_force_ratio(); break;
       case Quantity::kKinetic: v = de_->kinetic_energy(); break;
       case Quantity::kWallStress: v = de_->walls()[static_cast<std::size_t>(col.index)].normal_stress(); break;
       case Quantity::kWallPosition: {
@@ -176,7 +306,22 @@ void Scene::measure(int stage, std::vector<double>& row) const {
       case Quantity::kClampForcePerWidth:
         v = fe_->reaction(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.width;
         break;
+      case Quantity::kClampStrain:
+        v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.length;
+        break;
+      case Quantity::kClampForcePerWidth:
+        v = fe_->reaction(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.width;
+        break;
       case Quantity::kSetForce: v = fe_->reaction(col.index)[col.component]; break;
+      case Quantity::kFriction: v = resistance().friction; break;
+      case Quantity::kBearing: v = resistance().bearing; break;
+      case Quantity::kFacetContacts: v = static_cast<double>(coupled_->facet_contacts().size()); break;
+      case Quantity::kFootingPressure:
+        v = de_->walls()[static_cast<std::size_t>(c_->footing->wall_index)].normal_stress();
+        break;
+      case Quantity::kFootingSettlement: v = footing_settlement(); break;
+      case Quantity::kLayerDeflection: v = layer_deflection(col.index); break;
+      case Quantity::kLayerTension: v = layer_tension(col.index); break;
     }
     row[k] = v;
   }

@@ -12,11 +12,11 @@ bool StageRunner::all_converged() const {
 }
 
 bool StageRunner::converged(const StageSpec& s) const {
+  if (scene_.target_pending()) return false;
   if (scene_.has_de()) {
-    const de::Solver& de = scene_.de();
-    const Index touching = de.contact_statistics().pair_contacts + de.contact_statistics().wall_contacts;
-    // Nothing touches yet (a sample still falling): the ratio is 0 but nothing is balanced.
-    if (touching == 0 || !(de.unbalanced_force_ratio() < s.tolerances.unbalanced_force)) return false;
+    // Nothing touches yet (a sample still falling): nothing is balanced.
+    if (scene_.touching_contacts() == 0 || !(scene_.unbalanced_force_ratio() < s.tolerances.unbalanced_force))
+      return false;
     if (!(scene_.servo_error() < s.tolerances.servo_stress)) return false;
   }
   if (scene_.has_fe()) {
@@ -41,7 +41,7 @@ void StageRunner::finish_stage(const StageSpec& s, bool ok, const char* reason,
   r.converged = ok;
   r.steps = state_.stage_steps;
   r.end_time = scene_.time();
-  r.unbalanced_force = scene_.has_de() ? scene_.de().unbalanced_force_ratio() : 0.0;
+  r.unbalanced_force = scene_.unbalanced_force_ratio();
   r.fe_residual = scene_.has_fe() ? scene_.fe().residual_ratio() : 0.0;
   r.servo_error = scene_.servo_error();
   r.reason = reason;
@@ -89,10 +89,13 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
         finish_stage(s, false, "time limit", progress);
         break;
       }
-      scene_.step();
-      ++state_.stage_steps;
-      if (++state_.steps_since_record >= c.outputs.every_steps) record();
-      if (state_.stage_steps % s.check_every == 0) {
+      // A coupled scene step is one FE step of n DE steps: counters advance by n, and a record
+      // or check is due when its interval has been crossed.
+      const long taken = scene_.step();
+      state_.stage_steps += taken;
+      state_.steps_since_record += taken;
+      if (state_.steps_since_record >= c.outputs.every_steps) record();
+      if (state_.stage_steps / s.check_every != (state_.stage_steps - taken) / s.check_every) {
         const bool ok = converged(s);
         if (progress && !ok) {
           Progress p;
@@ -101,7 +104,7 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
           p.spec = &s;
           p.stage_steps = state_.stage_steps;
           p.time = scene_.time();
-          p.unbalanced_force = scene_.has_de() ? scene_.de().unbalanced_force_ratio() : 0.0;
+          p.unbalanced_force = scene_.unbalanced_force_ratio();
           p.fe_residual = scene_.has_fe() ? scene_.fe().residual_ratio() : 0.0;
           p.servo_error = scene_.servo_error();
           progress(p);

@@ -63,4 +63,10 @@ struct ExteriorFace {
 /// Faces that belong to exactly one element, in element order then local-face order.
 std::vector<ExteriorFace> exterior_faces(const Mesh& mesh);
 
+/// Append `part` to `into` as a disconnected piece (several geogrid layers in one mesh): its
+/// nodes and elements are renumbered after those of `into`, its node and element sets are
+/// named `prefix + name`, and an element set `prefix` (without trailing '.') holds all its
+/// elements. Member tags and indices are kept.
+void append_mesh(Mesh& into, const Mesh& part, const std::string& prefix);
+
 }  // namespace fedem::fe

@@ -126,6 +126,7 @@ struct MeshSpec {
   MeshSource source = MeshSource::kGeogrid;
   fe::Mesh mesh;               ///< the mesh, generated or read at load (node sets are checked against it)
   fe::GeogridParams geogrid;
+  std::vector<Vec3> layer_offsets;  ///< fe.geogrid.layers: copies shifted by these [m]; empty = one grid
   std::string gmsh_file;       ///< resolved against the case file
   double length_scale = 1.0;   ///< Gmsh coordinates × this = metres
   fe::RelaxationSettings relaxation;
@@ -136,7 +137,15 @@ struct MeshSpec {
 
 /// FE-DE coupling (`coupling:`).
 struct CouplingSpec {
-  int n_substeps = 0;  ///< DE steps per FE step; 0 = the largest stable
+  int n_substeps = 0;                ///< DE steps per FE step; 0 = the largest stable
+  double fe_time_step_safety = 0.9;  ///< physical FE masses: n Δt_DE ≤ this × the FE bound
+  bool clear_overlaps = true;        ///< remove spheres overlapping mesh elements at set-up
+};
+
+/// The rigid footing (`footing:`): one of the walls, driven by the stages' footing actions.
+struct FootingSpec {
+  std::string wall;
+  int wall_index = -1;  ///< resolved at load
 };
 
 /// A wall's control for one stage (`stages[].walls[]`).
@@ -162,10 +171,12 @@ struct PrescribeAction {
   double speed = std::numeric_limits<double>::infinity();  ///< [m/s]
 };
 
-/// Footing actions (reserved for the footing protocol).
+/// A stage's footing action: hold a pressure (servo wall) or move at a velocity along the
+/// footing's normal, optionally until a settlement increment is reached.
 struct FootingAction {
-  std::optional<double> pressure;  ///< [Pa]
-  std::optional<double> velocity;  ///< [m/s]
+  std::optional<double> pressure;    ///< mean contact pressure on the base [Pa]
+  std::optional<double> velocity;    ///< along the wall normal, into the soil > 0 [m/s]
+  std::optional<double> settlement;  ///< with velocity: increment of this stage [m]
 };
 
 struct StageTolerances {
@@ -199,6 +210,7 @@ struct ProfileSpec {
   Vec3 point = Vec3::Zero();
   Vec3 direction = Vec3::UnitX();
   double tolerance = 1e-3;  ///< [m]
+  bool tension = false;     ///< also the members' mean section force at each station (Fig. 7)
 };
 
 struct OutputSpec {
@@ -233,6 +245,7 @@ struct CaseDescription {
   std::vector<WallSpec> walls;
   std::optional<MeshSpec> mesh;
   std::optional<CouplingSpec> coupling;
+  std::optional<FootingSpec> footing;
   std::vector<StageSpec> stages;
   OutputSpec outputs;
   std::vector<ReferenceSpec> references;

@@ -1,12 +1,14 @@
 #pragma once
 /// Solver objects built from a CaseDescription, and only those it declares (DESIGN §2): a case
 /// without a sample has no DE solver, a case without a mesh no FE solver and no interface
-/// facets. Also measures the time series the case asked for.
+/// facets; a case with both is stepped by the coupled solver (one scene step = one FE step of
+/// n DE steps). Also measures the time series the case asked for.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fedem/coupling/coupled_solver.hpp"
 #include "fedem/de/solver.hpp"
 #include "fedem/fe/relaxation_solver.hpp"
 #include "fedem/scene/case_description.hpp"
@@ -23,7 +25,12 @@ class Scene {
   [[nodiscard]] bool has_de() const { return de_ != nullptr; }
   [[nodiscard]] bool has_fe() const { return fe_ != nullptr; }
   /// FE-DE interface facets (built only by coupled cases).
-  [[nodiscard]] bool has_facets() const { return false; }
+  [[nodiscard]] bool has_facets() const { return coupled_ != nullptr && coupled_->has_fe(); }
+  [[nodiscard]] bool has_coupling() const { return coupled_ != nullptr; }
+  coupling::CoupledSolver& coupled() { return *coupled_; }
+  [[nodiscard]] const coupling::CoupledSolver& coupled() const { return *coupled_; }
+  /// Spheres removed at set-up because they overlapped the mesh (coupling.clear_overlaps).
+  [[nodiscard]] Index cleared_spheres() const { return cleared_; }
   de::Solver& de() { return *de_; }
   [[nodiscard]] const de::Solver& de() const { return *de_; }
   fe::RelaxationSolver& fe() { return *fe_; }
@@ -34,10 +41,19 @@ class Scene {
 
   /// Apply a stage's boundary actions (wall controls, clamp and prescribed motions).
   void start_stage(const StageSpec& stage);
-  /// One step of the scene (a DE step; an FE step in an FE-only case).
-  void step();
+  /// One step of the scene: a DE step; an FE step in an FE-only case; in a coupled case one FE
+  /// step with its n DE steps. Returns the steps it counted (DE steps; FE steps if FE-only).
+  long step();
   [[nodiscard]] double time() const;
+  /// DE steps so far (FE steps in an FE-only case).
   [[nodiscard]] long steps() const;
+  /// Unbalanced-force ratio of the particles (facet contacts included when coupled); +inf
+  /// while free particles carry a resultant but nothing touches; 0 without a sample.
+  [[nodiscard]] double unbalanced_force_ratio() const;
+  /// Contacts that carry force (pair, wall and facet).
+  [[nodiscard]] Index touching_contacts() const;
+  /// A stage target is still being approached (a footing moving to its settlement).
+  [[nodiscard]] bool target_pending() const { return footing_moving_; }
 
   /// The series recorded (outputs.series, or all available), in column order.
   [[nodiscard]] const std::vector<SeriesInfo>& series() const { return series_; }
@@ -55,15 +71,29 @@ class Scene {
 
  private:
   enum class Quantity { kTime, kStage, kSteps, kUnbalanced, kKinetic, kWallStress, kWallPosition, kFeResidual,
-                        kClampDisplacement, kClampForce, kClampStrain, kClampForcePerWidth, kSetForce };
+                        kClampDisplacement, kClampForce, kClampStrain, kClampForcePerWidth, kSetForce, kFriction,
+                        kBearing, kFacetContacts, kFootingPressure, kFootingSettlement, kLayerDeflection,
+                        kLayerTension };
   struct Column {
     Quantity quantity;
     int index = 0;      // wall or constraint group
     int component = 0;  // x, y, z of a set force
   };
+  void build_de();
+  void build_fe();
+  void build_columns();
+  [[nodiscard]] double layer_deflection(int layer) const;
+  [[nodiscard]] double layer_tension(int layer) const;
+  [[nodiscard]] double footing_settlement() const;
+
   const CaseDescription* c_;
   std::unique_ptr<de::Solver> de_;
   std::unique_ptr<fe::RelaxationSolver> fe_;
+  std::unique_ptr<coupling::CoupledSolver> coupled_;
+  Index cleared_ = 0;
+  bool footing_moving_ = false;  // a footing velocity stage has not reached its settlement yet
+  double footing_target_ = 0.0;  // settlement at which it stops [m]
+  std::vector<std::vector<Index>> layer_elements_;  // elements of each geogrid layer
   std::vector<std::string> constrained_sets_;
   Index clamp_group_ = -1;
   Vec3 clamp_direction_ = Vec3::UnitX();
