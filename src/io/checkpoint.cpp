@@ -341,6 +341,7 @@ Checkpoint make_checkpoint(const scene::Scene& scene, const scene::RunnerState& 
   c.runner = runner;
   if (scene.has_de()) c.de = scene.de().save_state();
   if (scene.has_fe()) c.fe = scene.fe().save_state();
+  c.protocol = scene.protocol_state();
   return c;
 }
 
@@ -351,6 +352,7 @@ void restore_checkpoint(scene::Scene& scene, const Checkpoint& c) {
     throw InputError("checkpoint: its solvers do not match the case");
   if (c.de) scene.de().restore_state(*c.de);
   if (c.fe) scene.fe().restore_state(*c.fe);
+  scene.restore_protocol_state(c.protocol);
 }
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
@@ -361,6 +363,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     detail::write_attribute(f.get(), "format", std::string("fedem-checkpoint"));
     detail::write_attribute(f.get(), "case_effective", c.case_effective);
     put_runner(f.get(), c.runner);
+    detail::write_attribute(f.get(), "footing_moving", static_cast<long>(c.protocol.footing_moving));
+    detail::write_attribute(f.get(), "footing_target", c.protocol.footing_target);
     if (c.de) put_de(f.get(), *c.de);
     if (c.fe) put_fe(f.get(), *c.fe);
   }
@@ -377,6 +381,8 @@ Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription
       throw InputError(path + ": not a fedem checkpoint");
     c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
     c.runner = get_runner(f.get());
+    c.protocol.footing_moving = detail::read_long_attribute(f.get(), "footing_moving") != 0;
+    c.protocol.footing_target = detail::read_double_attribute(f.get(), "footing_target");
     if (H5Lexists(f.get(), "fe", H5P_DEFAULT) > 0) c.fe = get_fe(f.get());
     if (H5Lexists(f.get(), "de", H5P_DEFAULT) > 0) {
       std::vector<std::string> names;

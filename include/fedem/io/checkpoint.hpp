@@ -18,6 +18,7 @@ struct Checkpoint {
   scene::RunnerState runner;
   std::optional<de::SolverState> de;
   std::optional<fe::RelaxationState> fe;
+  scene::Scene::ProtocolState protocol;
 };
 
 /// Checkpoint file of an output file.

@@ -55,6 +55,17 @@ class Scene {
   /// A stage target is still being approached (a footing moving to its settlement).
   [[nodiscard]] bool target_pending() const { return footing_moving_; }
 
+  /// Protocol state that lives in the scene rather than in a solver (checkpoints).
+  struct ProtocolState {
+    bool footing_moving = false;  ///< a footing velocity stage is still travelling
+    double footing_target = 0.0;  ///< its settlement target [m]
+  };
+  [[nodiscard]] ProtocolState protocol_state() const { return {footing_moving_, footing_target_}; }
+  void restore_protocol_state(const ProtocolState& s) {
+    footing_moving_ = s.footing_moving;
+    footing_target_ = s.footing_target;
+  }
+
   /// The series recorded (outputs.series, or all available), in column order.
   [[nodiscard]] const std::vector<SeriesInfo>& series() const { return series_; }
   /// Measure the recorded series into `row` (size series().size()); `stage` is the stage index.
