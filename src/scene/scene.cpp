@@ -306,12 +306,6 @@ void Scene::measure(int stage, std::vector<double>& row) const {
       case Quantity::kClampForcePerWidth:
         v = fe_->reaction(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.width;
         break;
-      case Quantity::kClampStrain:
-        v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.length;
-        break;
-      case Quantity::kClampForcePerWidth:
-        v = fe_->reaction(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.width;
-        break;
       case Quantity::kSetForce: v = fe_->reaction(col.index)[col.component]; break;
       case Quantity::kFriction: v = resistance().friction; break;
       case Quantity::kBearing: v = resistance().bearing; break;
