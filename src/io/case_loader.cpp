@@ -582,7 +582,10 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     scene::CouplingSpec spec;
     spec.n_substeps = cp["n_substeps"].as<int>();
     spec.fe_time_step_safety = cp["fe_time_step_safety"].as<double>();
-    spec.clear_overlaps = cp["clear_overlaps"].as<bool>();
+    const std::string placement = cp["sample_placement"].as<std::string>();
+    spec.sample_placement = placement == "split"   ? scene::CouplingSpec::Placement::kSplit
+                            : placement == "clear" ? scene::CouplingSpec::Placement::kClear
+                                                   : scene::CouplingSpec::Placement::kKeep;
     c.coupling = spec;
   } else if (c.sample && c.mesh) {
     rep.fail(root, "coupling", "a case with both a sample and an fe mesh is coupled: add a coupling section");

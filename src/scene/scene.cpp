@@ -11,6 +11,63 @@
 #include "fedem/scene/sample_preparation.hpp"
 
 namespace fedem::scene {
+namespace {
+
+/// z range [m] of each geogrid layer (fe.geogrid.layers), or of the whole mesh.
+std::vector<std::pair<double, double>> mesh_layer_z_ranges(const CaseDescription& c) {
+  const fe::Mesh& mesh = c.mesh->mesh;
+  auto range = [&](const std::vector<Index>& elements) {
+    std::pair<double, double> r{1e300, -1e300};
+    for (Index e : elements)
+      for (Index n : mesh.elements[static_cast<std::size_t>(e)]) {
+        r.first = std::min(r.first, mesh.nodes[static_cast<std::size_t>(n)].z());
+        r.second = std::max(r.second, mesh.nodes[static_cast<std::size_t>(n)].z());
+      }
+    return r;
+  };
+  std::vector<std::pair<double, double>> out;
+  if (c.mesh->layer_offsets.empty()) {
+    std::vector<Index> all(static_cast<std::size_t>(mesh.element_count()));
+    for (Index e = 0; e < mesh.element_count(); ++e) all[static_cast<std::size_t>(e)] = e;
+    out.push_back(range(all));
+  } else {
+    for (std::size_t k = 0; k < c.mesh->layer_offsets.size(); ++k)
+      out.push_back(range(mesh.element_sets.at("layer" + std::to_string(k))));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The generation box cut into the slabs below, between and above the layers (slabs thinner
+/// than a largest sphere are dropped). A deposit keeps its layer thickness as near as a whole
+/// number of layers per slab allows; each slab has its own seed.
+std::vector<SampleGeneration> split_around_layers(const SampleGeneration& g,
+                                                  const std::vector<std::pair<double, double>>& layers) {
+  std::vector<SampleGeneration> parts;
+  double bottom = g.box_min.z();
+  const double d_max = 2.0 * largest_radius(g);
+  auto add = [&](double lo, double hi) {
+    if (hi - lo < d_max) return;
+    SampleGeneration p = g;
+    p.box_min.z() = lo;
+    p.box_max.z() = hi;
+    p.seed = g.seed + static_cast<long>(parts.size());
+    if (g.method == PackingMethod::kDeposit) {
+      p.deposit.layers = std::max(1, static_cast<int>(std::lround((hi - lo) / g.deposit.layer_thickness)));
+      p.deposit.layer_thickness = (hi - lo) / p.deposit.layers;
+    }
+    parts.push_back(p);
+  };
+  for (const auto& [lo, hi] : layers) {
+    if (hi <= g.box_min.z() || lo >= g.box_max.z()) continue;
+    add(bottom, std::max(bottom, lo));
+    bottom = std::max(bottom, hi);
+  }
+  add(bottom, g.box_max.z());
+  return parts;
+}
+
+}  // namespace
 
 Scene::Scene(const CaseDescription& c) : c_(&c) {
   if (c.sample) build_de();
@@ -18,7 +75,7 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
   if (de_ && fe_) {
     // Coupled: the spheres that sit where the structure is are removed, then the coupled
     // solver initialises the DE solver, builds the facets and chooses both steps.
-    if (c.coupling->clear_overlaps)
+    if (c.coupling->sample_placement != CouplingSpec::Placement::kKeep)
       cleared_ = remove_spheres_overlapping(c.mesh->mesh, de_->materials(), de_->particles());
     const de::Material& m = *c.materials.interface;
     coupling::InterfaceMaterial iface{.young_modulus = m.young_modulus,
@@ -55,7 +112,31 @@ void Scene::build_de() {
     de_->add_wall(copy);
   }
   const SampleSpec& sample = *c.sample;
-  if (sample.source == SampleSource::kGenerate && sample.generate->method != PackingMethod::kLattice) {
+  const bool dense = sample.source == SampleSource::kGenerate && sample.generate->method != PackingMethod::kLattice;
+  if (dense && c.coupling && c.coupling->sample_placement == CouplingSpec::Placement::kSplit) {
+    // The sand is placed around the grid as in the test: each slab of the box between the mesh
+    // layers' z ranges is prepared on its own, the layer faces acting as smooth walls.
+    const std::vector<SampleGeneration> parts = split_around_layers(*sample.generate, mesh_layer_z_ranges(c));
+    SamplePreparationReport total;
+    double volume = 0.0;
+    for (const SampleGeneration& g : parts) {
+      const SamplePreparationReport r =
+          prepare_dense_sample(g, *c.materials.particle, c.run, particle, de_->materials(), de_->particles());
+      const double v = (g.box_max - g.box_min).prod();
+      total.method = r.method;
+      total.porosity += v * r.porosity;
+      total.surface = std::max(total.surface, r.surface);
+      total.unbalanced_force_ratio = std::max(total.unbalanced_force_ratio, r.unbalanced_force_ratio);
+      total.steps += r.steps;
+      if (!r.converged) {
+        total.converged = false;
+        total.message = r.message;
+      }
+      volume += v;
+    }
+    total.porosity /= volume;
+    preparation_ = total;
+  } else if (dense) {
     preparation_ = prepare_dense_sample(*sample.generate, *c.materials.particle, c.run, particle, de_->materials(),
                                         de_->particles());
   } else if (sample.source == SampleSource::kGenerate) {

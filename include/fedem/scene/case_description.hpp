@@ -139,7 +139,8 @@ struct MeshSpec {
 struct CouplingSpec {
   int n_substeps = 0;                ///< DE steps per FE step; 0 = the largest stable
   double fe_time_step_safety = 0.9;  ///< physical FE masses: n Δt_DE ≤ this × the FE bound
-  bool clear_overlaps = true;        ///< remove spheres overlapping mesh elements at set-up
+  enum class Placement { kSplit, kClear, kKeep };
+  Placement sample_placement = Placement::kSplit;  ///< how a generated sample makes room for the mesh
 };
 
 /// The rigid footing (`footing:`): one of the walls, driven by the stages' footing actions.

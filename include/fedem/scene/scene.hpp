@@ -29,7 +29,7 @@ class Scene {
   [[nodiscard]] bool has_coupling() const { return coupled_ != nullptr; }
   coupling::CoupledSolver& coupled() { return *coupled_; }
   [[nodiscard]] const coupling::CoupledSolver& coupled() const { return *coupled_; }
-  /// Spheres removed at set-up because they overlapped the mesh (coupling.clear_overlaps).
+  /// Spheres removed at set-up because they overlapped the mesh (coupling.sample_placement).
   [[nodiscard]] Index cleared_spheres() const { return cleared_; }
   de::Solver& de() { return *de_; }
   [[nodiscard]] const de::Solver& de() const { return *de_; }

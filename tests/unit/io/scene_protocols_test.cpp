@@ -81,7 +81,7 @@ TEST(CoupledScene, BuildsFacetsAndClearsTheSpheresInsideTheGrid) {
 
 TEST(CoupledScene, KeepsEverySphereWhenAskedNotToClear) {
   std::string text = kCoupled;
-  text.replace(text.find("coupling: {n_substeps: 4}"), 25, "coupling: {n_substeps: 4, clear_overlaps: false}");
+  text.replace(text.find("coupling: {n_substeps: 4}"), 25, "coupling: {n_substeps: 4, sample_placement: keep}");
   const auto c = fedem::io::load_case_text(text, "coupled.yaml");
   fedem::scene::Scene s(c);
   EXPECT_EQ(s.cleared_spheres(), 0);
