@@ -1,0 +1,79 @@
+# CI variant of cases/pullout_49kPa.yaml (regression tests): the same materials, resolution
+# (10.2 mm mean diameter) and protocol, on a 0.2 m long box with the first 6 transverse members
+# of the grid, 30 mm of sand above and below it, and two 2.5 mm pull increments.
+run:
+  time_step_safety: 0.3
+  local_damping: 0.2            # Table 1
+materials:
+  particle:                     # Table 1, discrete particles
+    density: 2640
+    young_modulus: 100e6
+    stiffness_ratio: 0.1
+    friction_angle: 28.369      # tan φ = 0.54
+    rolling_stiffness: 0.05     # β_r
+    rolling_limit: 0.1          # η_r: not in the paper (Eq. 9's limit); 0.1 is the usual value
+  wall:                         # the smooth rigid box (paper §3.1: no friction with the box)
+    young_modulus: 100e6
+    stiffness_ratio: 0.1
+    friction_angle: 0
+  interface:                    # Table 1, interface elements
+    young_modulus: 100e6
+    stiffness_ratio: 0.1
+    friction_angle: 43.531      # tan φ = 0.95
+  structure:                    # Table 1, finite elements (SS-1, polypropylene)
+    young_modulus: 2.8e9
+    poisson_ratio: 0.3
+sample:
+  source: generate
+  generate:
+    box_min: [0, 0, 0]
+    box_max: [0.2, 0.075, 0.0608]
+    method: pack                # radius expansion to the paper's porosity (§3.1: n = 0.39)
+    distribution: normal
+    mean_radius: 5.1e-3
+    radius_spread: 1.0e-3
+    seed: 49
+    pack:
+      target_porosity: 0.39
+box: {min: [0, 0, 0], max: [0.2, 0.075, 0.0608]}
+fe:
+  mesh: geogrid
+  geogrid:                      # SS-1 ribs (docs/geogrid.md), a strip of two longitudinal members
+    length: 0.157895   # 6 of the 19 pitches of the 0.5 m grid
+    width: 0.075
+    longitudinal_count: 2
+    transverse_count: 6
+    origin: [0.01684, 0, 0.0304]  # first transverse member 30 mm from the front wall (x = 0)
+  clamp_set: clamp
+coupling:
+  n_substeps: 10
+stages:
+  - name: consolidate           # air bags: σ_v on top and bottom, grid free
+    walls:
+      - {wall: z_min, control: servo, stress: 49e3}
+      - {wall: z_max, control: servo, stress: 49e3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 300000}
+    check_every: 1000
+  - name: pull to 2.5 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 5.0 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+outputs:
+  every_steps: 2000
+  profiles:                     # Figs. 6 and 7: along longitudinal member 0
+    - {name: member0, point: [0.01684, 0.01875, 0.0304], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
+references:
+  # fedem's own run of this case (header of the CSV). Tolerance: 10 % of the largest force on the
+  # converged stage ends. The run is bitwise reproducible with one build on one machine; another
+  # compiler or CPU changes round-off, and a granular trajectory then drifts to a different but
+  # equivalent sphere arrangement. That scatter has not been measured yet (next session: the
+  # same case over several seeds); 10 % is a stated guess, not a measured bound.
+  - {name: ci_reference, file: reference/pullout_49kPa.csv, x: clamp_displacement, y: clamp_force_per_width,
+     tolerance: 0.10, tolerance_measure: max_rel, model_points: stage_ends}

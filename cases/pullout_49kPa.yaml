@@ -1,0 +1,131 @@
+# Geogrid pullout test, σ_v = 49 kPa (paper §3; Alagiyawanna et al. 2001, Tensar SS-1 in
+# Silica Sand No. 5). Materials of Table 1. Run: fedem-run cases/pullout_49kPa.yaml
+#
+# Domain (reduced from the paper's 0.68 × 0.30 × 0.62 m box, which at 15× D50 holds about a
+# million spheres): the full box length and the full 0.5 m grid length (19 transverse members,
+# the first 30 mm behind the front wall as in the paper), a strip of the grid's width with two of
+# its eight longitudinal members, and 45 mm of sand above and below the grid. Why: the smooth side
+# walls are planes of symmetry of a grid strip (the grid is periodic across its width, 37.5 mm
+# per longitudinal member), and the servo walls hold σ_v at 45 mm from the grid as the air bags
+# hold it at 0.31 m; what the shorter height changes is the vertical stress gradient from the
+# sand's own weight (1.2 kPa over 45 mm against 49 kPa applied) and the room for dilation.
+#
+# Resolution: mean diameter 10.2 mm (30× D50, twice the paper's up-scaling) with the paper's
+# standard deviation scaled in proportion (2.0 mm), so that the default run fits in 15 minutes
+# on a 2-core machine; the paper's 5.1 mm is
+#   fedem-run cases/pullout_49kPa.yaml --set sample.generate.mean_radius=2.55e-3 \
+#                                      --set sample.generate.radius_spread=0.5e-3
+# (8× the spheres and half the step: about 16× the run time).
+#
+# Chosen where the paper is silent (reasons in place): η_r = 0.1 (rolling limit); the pullout
+# rate in simulated time (5 cm/s: the experiment's 1 mm/min would take 10^8 steps; each 2.5 mm
+# increment is held until both domains converge, so the rate only sets how far from
+# equilibrium the pull runs); FE substeps n = 10 with relaxation masses; servo gain γ = 0.3.
+run:
+  time_step_safety: 0.3
+  local_damping: 0.2            # Table 1
+materials:
+  particle:                     # Table 1, discrete particles
+    density: 2640
+    young_modulus: 100e6
+    stiffness_ratio: 0.1
+    friction_angle: 28.369      # tan φ = 0.54
+    rolling_stiffness: 0.05     # β_r
+    rolling_limit: 0.1          # η_r: not in the paper (Eq. 9's limit); 0.1 is the usual value
+  wall:                         # the smooth rigid box (paper §3.1: no friction with the box)
+    young_modulus: 100e6
+    stiffness_ratio: 0.1
+    friction_angle: 0
+  interface:                    # Table 1, interface elements
+    young_modulus: 100e6
+    stiffness_ratio: 0.1
+    friction_angle: 43.531      # tan φ = 0.95
+  structure:                    # Table 1, finite elements (SS-1, polypropylene)
+    young_modulus: 2.8e9
+    poisson_ratio: 0.3
+sample:
+  source: generate
+  generate:
+    box_min: [0, 0, 0]
+    box_max: [0.68, 0.075, 0.0908]
+    method: pack                # radius expansion to the paper's porosity (§3.1: n = 0.39)
+    distribution: normal
+    mean_radius: 5.1e-3
+    radius_spread: 1.0e-3
+    seed: 49
+    pack:
+      target_porosity: 0.39
+box: {min: [0, 0, 0], max: [0.68, 0.075, 0.0908]}
+fe:
+  mesh: geogrid
+  geogrid:                      # SS-1 ribs (docs/geogrid.md), a strip of two longitudinal members
+    length: 0.5
+    width: 0.075
+    longitudinal_count: 2
+    transverse_count: 19
+    origin: [0.01684, 0, 0.0454]  # first transverse member 30 mm from the front wall (x = 0)
+  clamp_set: clamp
+coupling:
+  n_substeps: 10
+stages:
+  - name: consolidate           # air bags: σ_v on top and bottom, grid free
+    walls:
+      - {wall: z_min, control: servo, stress: 49e3}
+      - {wall: z_max, control: servo, stress: 49e3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 300000}
+    check_every: 1000
+  - name: pull to 2.5 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 5.0 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 7.5 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 10.0 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 12.5 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 15.0 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 17.5 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 20.0 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 22.5 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+  - name: pull to 25.0 mm
+    clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    limits: {max_steps: 100000}
+    check_every: 1000
+outputs:
+  every_steps: 2000
+  profiles:                     # Figs. 6 and 7: along longitudinal member 0
+    - {name: member0, point: [0.01684, 0.01875, 0.0454], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
