@@ -121,7 +121,7 @@ void Solver::rebuild_neighbors() {
       const double d = walls_[static_cast<std::size_t>(w)].distance(x);
       const Wall& wall = walls_[static_cast<std::size_t>(w)];
       // A finite wall: within the skin of its rectangle, and never from behind.
-      if (d < r + skin_ && d > (finite_walls_ && wall.finite() ? 0.0 : -r) && (!finite_walls_ || wall.covers(x, skin_))) {
+      if (d < r + skin_ && d > (finite_walls_ && wall.finite() ? 0.0 : -r) && (!finite_walls_ || wall.covers(x, r + skin_))) {
         wa.push_back(i);
         wb.push_back(w);
       }
@@ -281,8 +281,18 @@ void Solver::compute_wall_forces() {
     const Wall& w = walls_[static_cast<std::size_t>(wall_pairs_.b[k])];
     const double r = p.radius[i];
     const double dw = w.distance(p.position[i]);
-    // Finite wall: no contact once the centre leaves the rectangle or passes behind the plane.
-    const double overlap = Finite && w.finite() && !(dw > 0.0 && w.covers(p.position[i])) ? 0.0 : r - dw;
+    Vec3 n = w.normal;
+    double overlap = r - dw;
+    if constexpr (Finite) {
+      // Finite wall: contact with the nearest point of its rectangle (the face, or its rim when
+      // the centre projects outside); a centre behind the plane does not touch (wall.hpp).
+      if (w.finite()) {
+        const Vec3 g = w.from_nearest_point(p.position[i]);
+        const double gn = g.norm();
+        overlap = dw > 0.0 ? r - gn : 0.0;
+        if (overlap > 0.0) n = g / gn;
+      }
+    }
     if (overlap <= 0.0) {
       if (wall_pairs_.normal_stiffness[k] != 0.0) {
         wall_pairs_.history[k] = ContactHistory{};
@@ -292,7 +302,6 @@ void Solver::compute_wall_forces() {
       }
       continue;
     }
-    const Vec3& n = w.normal;
     const Vec3 arm_a = -(r - 0.5 * overlap) * n;
     const Vec3& wa = p.angular_velocity[i];
     ContactGeometry g;

@@ -1,6 +1,7 @@
 #pragma once
 /// Rigid plane walls: fixed, moving at a prescribed velocity, or servo-controlled to hold a
 /// target normal stress over an area (the pullout box's air bags, a triaxial cell).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -19,9 +20,12 @@ enum class WallControl {
 ///
 /// Finite extent (optional): the rectangle |u| ≤ half_u, |v| ≤ half_v centred on `point`, with
 /// u along the in-plane unit `axis` and v along normal × axis (a strip footing, the halves of a
-/// split shear box). A particle whose centre projects outside the rectangle, or lies behind the
-/// plane, does not touch a finite wall (its back and edges are not contact surfaces). A servo
-/// wall with both half-widths finite and area 0 takes the rectangle's area 4 half_u half_v.
+/// split shear box): a plate of no thickness. A particle touches the rectangle's nearest point
+/// to its centre: its face when the centre projects inside (normal = the wall's), its rim when it
+/// projects outside (normal from the rim point to the centre, so a sphere slides off an edge
+/// instead of meeting it face-on with a sudden overlap). A centre behind the plane does not
+/// touch: the plate's back is not a contact surface. A servo wall with both half-widths finite
+/// and area 0 takes the rectangle's area 4 half_u half_v.
 ///
 /// Contact stiffness: a wall takes the particle's radius as its own in Eq. 5 (as YADE's
 /// wall-sphere geometry does), so with equal moduli K_N = E r.
@@ -63,6 +67,13 @@ struct Wall {
   [[nodiscard]] double distance(const Vec3& x) const { return (x - point).dot(normal); }
   /// Whether either half-width is finite.
   [[nodiscard]] bool finite() const { return std::isfinite(half_u) || std::isfinite(half_v); }
+  /// x minus its nearest point on the rectangle [m] (= distance(x) normal when x projects inside).
+  [[nodiscard]] Vec3 from_nearest_point(const Vec3& x) const {
+    const Vec3 d = x - point;
+    const Vec3 v = normal.cross(axis);
+    const double du = d.dot(axis), dv = d.dot(v);
+    return d - std::clamp(du, -half_u, half_u) * axis - std::clamp(dv, -half_v, half_v) * v;
+  }
   /// Whether the point projects into the rectangle grown by `margin` [m] on every side.
   [[nodiscard]] bool covers(const Vec3& x, double margin = 0.0) const {
     const Vec3 d = x - point;

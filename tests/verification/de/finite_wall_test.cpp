@@ -1,6 +1,7 @@
-// Walls of finite extent (fedem/de/wall.hpp): a particle whose centre projects outside the
-// wall's rectangle does not touch it. Checked against free fall, statics, the neighbour-list
-// skin under in-plane wall motion, and the servo stress of a rigid footing narrower than its bed.
+// Walls of finite extent (fedem/de/wall.hpp): a particle touches the rectangle's nearest point,
+// so one beside the rectangle by more than its radius does not touch it. Checked against free
+// fall, statics, rim geometry, the neighbour-list skin under in-plane wall motion, and the servo
+// stress of a rigid footing narrower than its bed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,9 +44,9 @@ Solver one_sphere_over(const Wall& w, const Vec3& x, double damping) {
 
 TEST(FiniteWall, SphereBesideTheRectangleFallsPastIt) {
   test::use_one_thread_for_small_scene();
-  // Centre 0.3 r beyond the +u edge, within the list margin (the skin, 0.4 r) so the contact
+  // Centre 1.2 r beyond the +u edge, within the list margin (r + skin = 1.4 r) so the contact
   // loop itself must leave it out; undamped free fall.
-  Solver s = one_sphere_over(finite_floor(5 * kR, 10 * kR, 0), Vec3(5.3 * kR, 0.0, 0.9 * kR), 0.0);
+  Solver s = one_sphere_over(finite_floor(5 * kR, 10 * kR, 0), Vec3(6.2 * kR, 0.0, 0.9 * kR), 0.0);
   const double z0 = s.particles().position[0].z();
   s.run(20000);
   const double t = s.time();
@@ -70,7 +71,7 @@ TEST(FiniteWall, SphereInsideTheRectangleIsHeldAtItsWeight) {
 TEST(FiniteWall, SlidingSphereDropsWhenItsCentreCrossesTheEdge) {
   test::use_one_thread_for_small_scene();
   // Frictionless floor: a sphere sliding at 0.05 m/s along +x keeps its height until its
-  // centre passes the edge at x = 5 r, then falls.
+  // centre passes the edge at x = 5 r, then tips over the rim and falls.
   Solver s;
   s.materials().add(test::grain("smooth", 1e7, 0.0));
   s.add_wall(finite_floor(5 * kR, 10 * kR, 0));
@@ -89,15 +90,18 @@ TEST(FiniteWall, SlidingSphereDropsWhenItsCentreCrossesTheEdge) {
     if (dropped && x.x() < 5 * kR) fell_early = true;
   }
   EXPECT_FALSE(fell_early) << "the sphere lost its support before its centre left the rectangle";
-  // Falling 0.02 r from rest at (1 − λ) g = 0.8 g takes 2.3 ms: 0.11 r of travel at 0.05 m/s.
+  // On the rim the centre stays at distance r from the edge: z = sqrt(r² − e²), e = x − 5 r, so
+  // it has sunk 0.02 r by e = 0.2 r if it follows the rim; it leaves the rim earlier, falling
+  // faster than the rim curves away, so it drops 0.02 r between e = 0 and e = 0.2 r.
   EXPECT_GT(x_at_drop, 5 * kR);
   EXPECT_LT(x_at_drop, 5.2 * kR);
+  EXPECT_EQ(s.walls()[0].contact_count, 0);  // off the rim by now (centre at 8 r)
 }
 
 TEST(FiniteWall, WallSlidingInItsPlaneReachesASphereOutsideItsListMargin) {
   test::use_one_thread_for_small_scene();
   // No gravity. A wall with normal +x, its rectangle |z − z_c| ≤ r, slides down along −z onto a
-  // sphere it overlaps by 0.01 r in x once it covers it. It starts 4 r away (beyond the skin
+  // sphere whose centre is 0.99 r in front of its plane. It starts 4 r away (beyond the skin
   // of 0.4 r): the lists must pick the sphere up as the wall travels (wall.hpp, solver.cpp).
   SolverSettings st;
   st.gravity = Vec3::Zero();
@@ -116,10 +120,12 @@ TEST(FiniteWall, WallSlidingInItsPlaneReachesASphereOutsideItsListMargin) {
     s.step();
     if (first_push_z > 0.5 && s.particles().velocity[0].x() > 0.0) first_push_z = s.walls()[0].point.z();
   }
-  // The rectangle covers the sphere's centre (at z = 0) once its centre is below z = r.
+  // The lower rim (z = z_c − r) first touches the sphere (centre 0.99 r from the plane) when
+  // it is sqrt(1 − 0.99²) r = 0.1411 r above the centre: z_c = 1.1411 r.
   ASSERT_LT(first_push_z, 0.5) << "the sliding wall never touched the sphere";
-  EXPECT_LE(first_push_z, kR);
-  EXPECT_GT(first_push_z, kR - 2.5 * 0.1 * s.time_step());  // within two steps of the edge
+  const double z_touch = kR * (1.0 + std::sqrt(1.0 - 0.99 * 0.99));
+  EXPECT_LE(first_push_z, z_touch);
+  EXPECT_GT(first_push_z, z_touch - 2.5 * 0.1 * s.time_step());  // within two steps of it
   EXPECT_GT(s.particles().velocity[0].x(), 0.0);
 }
 
@@ -127,7 +133,7 @@ TEST(FiniteWall, ServoFootingTakesItsRectangleAreaAndHoldsItsStress) {
   test::use_one_thread_for_small_scene();
   // A 300-sphere bed in a 36 mm box; a rough footing of 12 mm × 36 mm (half-widths 6, 18 mm)
   // over the middle, servo-held at 20 kPa with area 0 given: it must take A = 4.32e-4 m² and
-  // carry σ A, and every sphere it touches must lie under it.
+  // carry σ A, and every sphere it touches must lie under it or at its rim.
   constexpr double side = 0.036;
   Solver s;
   const int sand = s.materials().add(test::grain("sand", 1e7, 0.54, 0.1, 0.05, 0.1));
@@ -163,7 +169,8 @@ TEST(FiniteWall, ServoFootingTakesItsRectangleAreaAndHoldsItsStress) {
     const auto k = static_cast<std::size_t>(c);
     if (wc.b[k] != id || wc.normal_stiffness[k] <= 0.0) continue;
     const Vec3& x = s.particles().position[static_cast<std::size_t>(wc.a[k])];
-    EXPECT_LE(std::abs(x.x() - side / 2), 0.006) << "a sphere outside the footing touches it";
+    const double r = s.particles().radius[static_cast<std::size_t>(wc.a[k])];
+    EXPECT_LE(std::abs(x.x() - side / 2), 0.006 + r) << "a sphere beyond the footing's rim touches it";
   }
 }
 
@@ -175,4 +182,22 @@ TEST(FiniteWall, BadExtentIsRejected) {
   s.add_wall(w);
   s.particles().add(Vec3(0.0, 0.0, 2 * kR), kR, 0, s.materials());
   EXPECT_THROW(s.initialize(), fedem::InputError);
+}
+
+TEST(FiniteWall, RimContactPushesAlongTheLineFromTheEdge) {
+  // A weightless sphere beside the +u edge, its centre 0.6 r out and 0.6 r above the plane:
+  // distance 0.849 r from the rim, so it touches it, pushed along (0.6, 0, 0.6)/|.|.
+  SolverSettings st;
+  st.gravity = Vec3::Zero();
+  Solver s(st);
+  s.materials().add(test::grain("smooth", 1e7, 0.0));
+  s.add_wall(finite_floor(5 * kR, 10 * kR, 0));
+  s.particles().add(Vec3(5.6 * kR, 0.0, 0.6 * kR), kR, 0, s.materials());
+  s.initialize();
+  const Vec3 f = -s.walls()[0].force;  // force on the sphere
+  const double overlap = kR - std::sqrt(0.72) * kR;
+  EXPECT_NEAR(f.norm(), 1e7 * kR * overlap, 1e-9 * 1e7 * kR * overlap);  // K_N = E r (wall.hpp)
+  EXPECT_NEAR(f.x(), f.z(), 1e-12 * f.norm());
+  EXPECT_NEAR(f.y(), 0.0, 1e-12 * f.norm());
+  EXPECT_GT(f.x(), 0.0);
 }
