@@ -274,6 +274,13 @@ int run_case_main(int argc, char** argv) {
       writer = io::Hdf5Writer::create(output, c, scene.series(), overwrite);
       created = true;
     }
+    if (const auto& prep = scene.sample_preparation()) {
+      if (!resume) writer->write_sample_preparation(*prep);
+      if (!quiet)
+        std::cout << "sample: " << (prep->method == scene::PackingMethod::kPack ? "packed" : "deposited") << ", porosity "
+                  << prep->porosity << ", " << prep->steps << " DE steps"
+                  << (prep->converged ? "" : ", NOT converged: " + prep->message) << std::endl;
+    }
     scene::StageRunner runner(scene, *writer, saved ? saved->runner : scene::RunnerState{});
     const bool terminal = isatty(STDERR_FILENO) != 0;
     ProgressPrinter printer(quiet, terminal);

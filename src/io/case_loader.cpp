@@ -328,6 +328,57 @@ void read_dense_generation(const YAML::Node& g, scene::SampleGeneration& gen, co
   }
 }
 
+/// Index of the stage named `name` ("" = 0), or a failure at `node`.
+int stage_index(const scene::CaseDescription& c, const std::string& name, const YAML::Node& node, const std::string& path,
+                const Reporter& rep) {
+  if (name.empty()) return 0;
+  for (std::size_t k = 0; k < c.stages.size(); ++k)
+    if (c.stages[k].name == name) return static_cast<int>(k);
+  rep.fail(node, path, "no stage named '" + name + "'");
+}
+
+/// Index of the wall named `name`, or a failure at `node`.
+int wall_index(const scene::CaseDescription& c, const std::string& name, const YAML::Node& node, const std::string& path,
+               const Reporter& rep) {
+  for (std::size_t k = 0; k < c.walls.size(); ++k)
+    if (c.walls[k].wall.name == name) return static_cast<int>(k);
+  rep.fail(node, path, "no wall named '" + name + "'");
+}
+
+/// The triaxial: and direct_shear: sections (after walls and stages).
+void read_calibration_tests(const YAML::Node& root, scene::CaseDescription& c, const Reporter& rep) {
+  if (const YAML::Node t = root["triaxial"]) {
+    if (!c.sample) rep.fail(t, "triaxial", "a triaxial test needs a sample");
+    scene::TriaxialSpec s;
+    s.from_stage = t["from_stage"].as<std::string>();
+    s.from_stage_index = stage_index(c, s.from_stage, t["from_stage"], "triaxial.from_stage", rep);
+    const char* names[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+    for (int k = 0; k < 6; ++k) {
+      if (!root["box"]) rep.fail(t, "triaxial", "a triaxial cell is the six walls of box: (no box given)");
+      s.walls[k] = wall_index(c, names[k], root["box"], "box", rep);
+    }
+    c.triaxial = s;
+  }
+  if (const YAML::Node d = root["direct_shear"]) {
+    if (!c.sample) rep.fail(d, "direct_shear", "a direct shear test needs a sample");
+    scene::DirectShearSpec s;
+    for (std::size_t i = 0; i < d["upper_walls"].size(); ++i) {
+      s.upper_walls.push_back(d["upper_walls"][i].as<std::string>());
+      s.upper_indices.push_back(wall_index(c, s.upper_walls.back(), d["upper_walls"][i],
+                                           "direct_shear.upper_walls[" + std::to_string(i) + "]", rep));
+    }
+    if (s.upper_walls.empty()) rep.fail(d["upper_walls"], "direct_shear.upper_walls", "must name at least one wall");
+    s.normal_wall = d["normal_wall"].as<std::string>();
+    s.normal_index = wall_index(c, s.normal_wall, d["normal_wall"], "direct_shear.normal_wall", rep);
+    require_unit(d["direction"], "direct_shear.direction", rep);
+    s.direction = vec(d["direction"]).normalized();
+    s.area = d["area"].as<double>();
+    s.from_stage = d["from_stage"].as<std::string>();
+    s.from_stage_index = stage_index(c, s.from_stage, d["from_stage"], "direct_shear.from_stage", rep);
+    c.direct_shear = s;
+  }
+}
+
 long count_text_lines(const std::string& file, const YAML::Node& node, const std::string& path, const Reporter& rep) {
   std::ifstream in(file);
   if (!in) rep.fail(node, path, "cannot open sample file '" + file + "'");
@@ -622,9 +673,11 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     s.limits.max_time = n["limits"]["max_time"].as<double>();
     s.check_every = n["check_every"].as<long>();
     s.fatal = n["fatal"].as<bool>();
+    s.duration = n["duration"].as<double>();
     s.snapshot = n["snapshot"].as<bool>();
     c.stages.push_back(s);
   }
+  read_calibration_tests(root, c, rep);
   // outputs
   const YAML::Node out = root["outputs"];
   const auto available = scene::available_series(c);
@@ -647,6 +700,17 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       if (!(vec(pf[i]["direction"]).norm() > 0.0)) rep.fail(pf[i]["direction"], p + ".direction", "must not be zero");
       c.outputs.profiles.push_back({pf[i]["name"].as<std::string>(), vec(pf[i]["point"]),
                                     vec(pf[i]["direction"]).normalized(), pf[i]["tolerance"].as<double>()});
+    }
+  }
+  if (const YAML::Node sc = out["stress_cells"]) {
+    for (std::size_t i = 0; i < sc.size(); ++i) {
+      const std::string p = "outputs.stress_cells[" + std::to_string(i) + "]";
+      if (!c.sample) rep.fail(sc[i], p, "stress cells need a sample");
+      const Vec3 d = vec(sc[i]["direction"]);
+      require_unit(sc[i]["direction"], p + ".direction", rep);
+      if ((d.array().abs() > 1e-12).count() != 1) rep.fail(sc[i]["direction"], p + ".direction", "must lie along a coordinate axis");
+      c.outputs.stress_cells.push_back({sc[i]["name"].as<std::string>(), vec(sc[i]["point"]), d, sc[i]["size"].as<double>(),
+                                        sc[i]["width"].as<double>(), sc[i]["count"].as<int>()});
     }
   }
   // references

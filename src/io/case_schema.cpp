@@ -223,9 +223,26 @@ std::vector<KeySpec> build_schema() {
   s.push_back(section("stages[].limits", D, "a stage reaching a limit ends not converged"));
   s.push_back(integer("stages[].limits.max_steps", D, "100000", 1, 1e15, "steps (DE steps; FE steps in an FE-only case)"));
   s.push_back(nonnegative("stages[].limits.max_time", D, "0", "s", "simulated time of the stage; 0 = no limit"));
+  s.push_back(nonnegative("stages[].duration", D, "0", "s",
+                          "> 0: a displacement-controlled stage (triaxial or direct shear loading) that runs this "
+                          "simulated time and ends as reached, without the equilibrium checks; 0 = run to convergence"));
   s.push_back(integer("stages[].check_every", D, "100", 1, 1e12, "steps between convergence checks"));
   s.push_back(flag("stages[].fatal", D, "false", "not converging fails the run (exit status 1)"));
   s.push_back(flag("stages[].snapshot", D, "true", "write particles and mesh at the stage end"));
+  // ---- calibration tests (DE only) ---------------------------------------------------------
+  s.push_back(section("triaxial", O,
+                      "a cuboid triaxial cell of the six box walls: σ1 on z_min/z_max, σ3 on the four lateral walls; "
+                      "while declared the walls' areas follow the sample's current faces; series axial_strain, "
+                      "volumetric_strain, sigma1, sigma3, deviator_stress, friction_angle"));
+  s.push_back(text("triaxial.from_stage", D, "", "stage from whose start strains are measured; \"\" = the first"));
+  s.push_back(section("direct_shear", O,
+                      "a split shear box: series shear_displacement, shear_stress, normal_stress, shear_friction_angle"));
+  s.push_back({"direct_shear.upper_walls", KeyType::kStringList, R, "", "", -kInf, kInf, false, false, "",
+               "walls of the moving upper half (their forces along direction make the shear force)"});
+  s.push_back(text("direct_shear.normal_wall", R, "", "the (servo) wall holding the normal stress"));
+  s.push_back(vec3("direct_shear.direction", D, "[1, 0, 0]", "-", "unit shear direction"));
+  s.push_back(positive("direct_shear.area", R, "", "m²", "nominal shear-plane area (τ = force / area)"));
+  s.push_back(text("direct_shear.from_stage", D, "", "stage from whose start the shear displacement is measured; \"\" = the first"));
   // ---- outputs ------------------------------------------------------------------------------
   s.push_back(section("outputs", D, "what is recorded"));
   s.push_back({"outputs.series", KeyType::kStringList, D, "[]", "", -kInf, kInf, false, false, "",
@@ -237,6 +254,15 @@ std::vector<KeySpec> build_schema() {
   s.push_back(vec3("outputs.profiles[].point", R, "", "m", "a point of the line (reference coordinates)"));
   s.push_back(vec3("outputs.profiles[].direction", R, "", "-", "line direction"));
   s.push_back(positive("outputs.profiles[].tolerance", D, "1e-3", "m", "nodes within this distance of the line"));
+  s.push_back(list("outputs.stress_cells", O,
+                   "DE measurement cells along a line (Fig. 14): each stage end writes the average stress "
+                   "(1/V) Σ f ⊗ l of the contacts in each cell to /profiles/<name>"));
+  s.push_back(text("outputs.stress_cells[].name", R, "", "profile name"));
+  s.push_back(vec3("outputs.stress_cells[].point", R, "", "m", "start of the line (e.g. the footing centre at its base)"));
+  s.push_back(vec3("outputs.stress_cells[].direction", D, "[0, 0, -1]", "-", "unit direction along a coordinate axis"));
+  s.push_back(positive("outputs.stress_cells[].size", R, "", "m", "cell length along the line"));
+  s.push_back(positive("outputs.stress_cells[].width", R, "", "m", "cell extent across the line (both other axes)"));
+  s.push_back(integer("outputs.stress_cells[].count", D, "10", 1, 1e6, "number of cells"));
   // ---- references ---------------------------------------------------------------------------
   s.push_back(list("references", O, "reference curves the summary reports the error against"));
   s.push_back(text("references[].name", R, "", "curve name"));
@@ -334,6 +360,8 @@ std::string schema_markdown() {
        "| `kinetic_energy` | J | sample |\n"
        "| `wall_<name>_stress` | Pa | walls (compressive normal stress over the wall's area) |\n"
        "| `wall_<name>_position` | m | walls (displacement along the wall's normal) |\n"
+       "| `axial_strain`, `volumetric_strain`, `sigma1`, `sigma3`, `deviator_stress`, `friction_angle` | -, -, Pa, Pa, Pa, deg | triaxial |\n"
+       "| `shear_displacement`, `shear_stress`, `normal_stress`, `shear_friction_angle` | m, Pa, Pa, deg | direct_shear |\n"
        "| `fe_residual` | - | fe |\n"
        "| `clamp_displacement` | m | fe with the clamp node set (along the clamp direction) |\n"
        "| `clamp_force` | N | fe with the clamp node set (reaction along the clamp direction) |\n"

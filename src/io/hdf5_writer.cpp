@@ -191,6 +191,30 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
       detail::write_attribute(s.get(), "time", r.end_time);
     }
   }
+  if (scene.has_de() && !c.outputs.stress_cells.empty()) {
+    H5Handle profiles = detail::open_group(f, "profiles");
+    for (const scene::StressCellSpec& p : c.outputs.stress_cells) {
+      H5Handle g = H5Lexists(profiles.get(), p.name.c_str(), H5P_DEFAULT) > 0 ? detail::open_group(profiles.get(), p.name)
+                                                                             : detail::create_group(profiles.get(), p.name);
+      H5Handle s = detail::create_group(g.get(), stage_group(stage));
+      const auto cells = scene.stress_profile(p);
+      std::vector<double> dist, centre, stress;
+      std::vector<std::int64_t> contacts;
+      for (const auto& q : cells) {
+        dist.push_back(q.distance);
+        centre.insert(centre.end(), {q.centre.x(), q.centre.y(), q.centre.z()});
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) stress.push_back(q.stress(i, j));
+        contacts.push_back(static_cast<std::int64_t>(q.contacts));
+      }
+      detail::write_doubles(s.get(), "distance", dist.data(), dist.size());
+      detail::write_doubles(s.get(), "centre", centre.data(), cells.size(), 3);
+      detail::write_doubles(s.get(), "stress", stress.data(), cells.size(), 9);
+      detail::write_ints(s.get(), "contacts", contacts.data(), contacts.size());
+      detail::write_attribute(s.get(), "time", r.end_time);
+      detail::write_attribute(s.get(), "units", std::string("distance, centre: m; stress: Pa, compression > 0, row-major 3x3"));
+    }
+  }
   if (snapshot) {
     H5Handle snaps = detail::open_group(f, "snapshots");
     H5Handle g = detail::create_group(snaps.get(), stage_group(stage));
@@ -253,6 +277,19 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
     write_xdmf(xdmf_path(path_), std::filesystem::path(path_).filename().string(), impl_->snapshots);
   }
   flush();
+}
+
+void Hdf5Writer::write_sample_preparation(const scene::SamplePreparationReport& r) {
+  const hid_t f = impl_->file.get();
+  H5Handle g = H5Lexists(f, "sample_preparation", H5P_DEFAULT) > 0 ? detail::open_group(f, "sample_preparation")
+                                                                   : detail::create_group(f, "sample_preparation");
+  detail::write_attribute(g.get(), "method", std::string(r.method == scene::PackingMethod::kPack ? "pack" : "deposit"));
+  detail::write_attribute(g.get(), "porosity", r.porosity);
+  detail::write_attribute(g.get(), "surface", r.surface);
+  detail::write_attribute(g.get(), "unbalanced_force", r.unbalanced_force_ratio);
+  detail::write_attribute(g.get(), "steps", r.steps);
+  detail::write_attribute(g.get(), "converged", static_cast<long>(r.converged ? 1 : 0));
+  detail::write_attribute(g.get(), "message", r.message);
 }
 
 void Hdf5Writer::write_summary(const RunSummary& s) {

@@ -18,6 +18,20 @@ std::vector<SeriesInfo> available_series(const CaseDescription& c) {
       s.push_back({"wall_" + w.wall.name + "_position", "m", "displacement of wall " + w.wall.name + " along its normal"});
     }
   }
+  if (c.sample && c.triaxial) {
+    s.push_back({"axial_strain", "-", "triaxial: (H0 − H) / H0, compression > 0, from triaxial.from_stage"});
+    s.push_back({"volumetric_strain", "-", "triaxial: (V0 − V) / V0 of the cell, compression > 0"});
+    s.push_back({"sigma1", "Pa", "triaxial: mean stress on the axial walls"});
+    s.push_back({"sigma3", "Pa", "triaxial: mean stress on the lateral walls"});
+    s.push_back({"deviator_stress", "Pa", "triaxial: σ1 − σ3"});
+    s.push_back({"friction_angle", "deg", "triaxial: mobilised φ, sin φ = (σ1 − σ3) / (σ1 + σ3)"});
+  }
+  if (c.sample && c.direct_shear) {
+    s.push_back({"shear_displacement", "m", "direct shear: upper walls' displacement along the shear direction"});
+    s.push_back({"shear_stress", "Pa", "direct shear: −Σ (upper-wall force · direction) / area"});
+    s.push_back({"normal_stress", "Pa", "direct shear: stress on the normal wall"});
+    s.push_back({"shear_friction_angle", "deg", "direct shear: atan(τ / σ_n)"});
+  }
   if (c.mesh) {
     s.push_back({"fe_residual", "-", "FE residual ratio"});
     bool clamp = false;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fedem/core/error.hpp"
+#include "fedem/de/contact_stress.hpp"
 #include "fedem/scene/sample_generator.hpp"
 #include "fedem/scene/sample_preparation.hpp"
 
@@ -39,8 +40,17 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
         de_->particles().add(sample.positions[i], sample.radii[i], particle, de_->materials());
     }
     for (Index i = 0; i < de_->particles().size(); ++i) de_->particles().id[static_cast<std::size_t>(i)] = i;
+    if (c.triaxial) {
+      triaxial_.emplace(*c.triaxial);
+      triaxial_->update_areas(de_->walls());
+    }
     de_->initialize();
     initial_positions_ = de_->particles().position;
+    if (triaxial_) triaxial_->set_reference(de_->walls());
+    if (c.direct_shear) {
+      shear_box_.emplace(*c.direct_shear);
+      shear_box_->set_reference(de_->walls());
+    }
   }
   if (c.mesh && !c.sample) {
     const StructureMaterial& m = *c.materials.structure;
@@ -92,6 +102,16 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
     else if (n == "clamp_force") col.quantity = Quantity::kClampForce;
     else if (n == "clamp_strain") col.quantity = Quantity::kClampStrain;
     else if (n == "clamp_force_per_width") col.quantity = Quantity::kClampForcePerWidth;
+    else if (n == "axial_strain") col.quantity = Quantity::kAxialStrain;
+    else if (n == "volumetric_strain") col.quantity = Quantity::kVolumetricStrain;
+    else if (n == "sigma1") col.quantity = Quantity::kSigma1;
+    else if (n == "sigma3") col.quantity = Quantity::kSigma3;
+    else if (n == "deviator_stress") col.quantity = Quantity::kDeviator;
+    else if (n == "friction_angle") col.quantity = Quantity::kTriaxialFriction;
+    else if (n == "shear_displacement") col.quantity = Quantity::kShearDisplacement;
+    else if (n == "shear_stress") col.quantity = Quantity::kShearStress;
+    else if (n == "normal_stress") col.quantity = Quantity::kNormalStress;
+    else if (n == "shear_friction_angle") col.quantity = Quantity::kShearFriction;
     else if (n.starts_with("wall_")) {
       for (std::size_t w = 0; w < c.walls.size(); ++w) {
         if (n == "wall_" + c.walls[w].wall.name + "_stress") col = {Quantity::kWallStress, static_cast<int>(w)};
@@ -115,6 +135,9 @@ Index Scene::group_of(const std::string& set) const {
 
 void Scene::start_stage(const StageSpec& stage) {
   if (de_) {
+    const auto index = static_cast<int>(&stage - c_->stages.data());
+    if (triaxial_ && index == c_->triaxial->from_stage_index) triaxial_->set_reference(de_->walls());
+    if (shear_box_ && index == c_->direct_shear->from_stage_index) shear_box_->set_reference(de_->walls());
     for (const WallAction& a : stage.walls) {
       de::Wall& w = de_->walls()[static_cast<std::size_t>(a.wall_index)];
       w.control = a.control;
@@ -135,12 +158,28 @@ void Scene::start_stage(const StageSpec& stage) {
 }
 
 void Scene::step() {
+  if (triaxial_) triaxial_->update_areas(de_->walls());  // the servo walls act on the current faces
   if (de_) de_->step();
   else fe_->step();
 }
 
 double Scene::time() const { return de_ ? de_->time() : fe_->time(); }
 long Scene::steps() const { return de_ ? de_->step_count() : fe_->step_count(); }
+
+std::vector<Scene::CellSample> Scene::stress_profile(const StressCellSpec& spec) const {
+  std::vector<CellSample> cells;
+  const Vec3 half = 0.5 * (spec.size * spec.direction.cwiseAbs() + spec.width * (Vec3::Ones() - spec.direction.cwiseAbs()));
+  for (int k = 0; k < spec.count; ++k) {
+    CellSample s;
+    s.distance = (k + 0.5) * spec.size;
+    s.centre = spec.point + s.distance * spec.direction;
+    const de::CellStress cs = de::contact_stress(*de_, de::Box(s.centre - half, s.centre + half));
+    s.stress = cs.stress;
+    s.contacts = cs.contacts;
+    cells.push_back(s);
+  }
+  return cells;
+}
 
 double Scene::servo_error() const {
   double e = 0.0;
@@ -177,6 +216,16 @@ void Scene::measure(int stage, std::vector<double>& row) const {
         v = fe_->reaction(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.width;
         break;
       case Quantity::kSetForce: v = fe_->reaction(col.index)[col.component]; break;
+      case Quantity::kAxialStrain: v = triaxial_->measure(de_->walls()).axial_strain; break;
+      case Quantity::kVolumetricStrain: v = triaxial_->measure(de_->walls()).volumetric_strain; break;
+      case Quantity::kSigma1: v = triaxial_->measure(de_->walls()).sigma1; break;
+      case Quantity::kSigma3: v = triaxial_->measure(de_->walls()).sigma3; break;
+      case Quantity::kDeviator: v = triaxial_->measure(de_->walls()).deviator(); break;
+      case Quantity::kTriaxialFriction: v = triaxial_->measure(de_->walls()).friction_angle_deg(); break;
+      case Quantity::kShearDisplacement: v = shear_box_->measure(de_->walls()).displacement; break;
+      case Quantity::kShearStress: v = shear_box_->measure(de_->walls()).shear_stress; break;
+      case Quantity::kNormalStress: v = shear_box_->measure(de_->walls()).normal_stress; break;
+      case Quantity::kShearFriction: v = shear_box_->measure(de_->walls()).friction_angle_deg(); break;
     }
     row[k] = v;
   }

@@ -81,6 +81,10 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
     for (;;) {
       if (stop && stop->load(std::memory_order_relaxed)) return Outcome::kInterrupted;
       if (stop_at_step >= 0 && scene_.steps() >= stop_at_step) return Outcome::kInterrupted;
+      if (s.duration > 0.0 && scene_.time() - state_.stage_start_time >= s.duration) {
+        finish_stage(s, true, "duration reached", progress);
+        break;
+      }
       if (state_.stage_steps >= s.limits.max_steps) {
         finish_stage(s, false, "step limit", progress);
         break;
@@ -93,7 +97,7 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
       ++state_.stage_steps;
       if (++state_.steps_since_record >= c.outputs.every_steps) record();
       if (state_.stage_steps % s.check_every == 0) {
-        const bool ok = converged(s);
+        const bool ok = s.duration <= 0.0 && converged(s);  // a timed stage ends on its duration only
         if (progress && !ok) {
           Progress p;
           p.stage = state_.stage;

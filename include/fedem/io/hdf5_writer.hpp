@@ -58,6 +58,8 @@ class Hdf5Writer final : public scene::Recorder {
   void stage_end(int stage, const scene::StageResult& result, const scene::Scene& scene, bool snapshot) override;
   /// Profiles of the FE displacement along the case's lines (called by stage_end).
   void write_summary(const RunSummary& summary);
+  /// Attributes of /sample_preparation: how a packed or deposited sample ended.
+  void write_sample_preparation(const scene::SamplePreparationReport& report);
   /// Values of one recorded series (so far).
   [[nodiscard]] std::vector<double> series(const std::string& name) const;
   void flush();

@@ -188,6 +188,7 @@ struct StageSpec {
   std::optional<FootingAction> footing;
   StageTolerances tolerances;
   StageLimits limits;
+  double duration = 0.0;   ///< > 0: a displacement-controlled stage (shearing) that ends, reached, after this simulated time [s]
   long check_every = 100;  ///< steps between convergence checks
   bool fatal = false;      ///< not converging fails the run (exit 1)
   bool snapshot = true;    ///< write a snapshot at the stage end
@@ -201,11 +202,24 @@ struct ProfileSpec {
   double tolerance = 1e-3;  ///< [m]
 };
 
+/// Measurement cells along a line (`outputs.stress_cells[]`, paper Fig. 14): `count` boxes of
+/// `size` along `direction` and `width` across it, the first starting at `point`; each stage
+/// end writes their average contact stress (fedem/de/contact_stress.hpp).
+struct StressCellSpec {
+  std::string name;
+  Vec3 point = Vec3::Zero();          ///< start of the line [m]
+  Vec3 direction = -Vec3::UnitZ();    ///< unit; along an axis
+  double size = 0.0;                  ///< cell length along the line [m]
+  double width = 0.0;                 ///< cell extent across the line [m]
+  int count = 1;
+};
+
 struct OutputSpec {
   std::vector<std::string> series;  ///< empty = every series the scene provides
   long every_steps = 1000;          ///< record interval [steps]
   bool snapshots = true;
   std::vector<ProfileSpec> profiles;
+  std::vector<StressCellSpec> stress_cells;
 };
 
 /// Which error measure a reference's tolerance bounds (fedem/scene/reference_error.hpp).
@@ -223,6 +237,28 @@ struct ReferenceSpec {
   bool stage_ends_only = false;  ///< compare the stage-end records only (references[].model_points)
 };
 
+/// A cuboid triaxial cell of the six `box` walls (`triaxial:`): σ1 along z (axial walls z_min,
+/// z_max), σ3 on the four lateral walls. While declared, every wall's area follows the sample's
+/// current cross-sections, so the servo walls hold a true stress.
+struct TriaxialSpec {
+  std::string from_stage;  ///< strains are measured from the start of this stage
+  int from_stage_index = 0;
+  int walls[6] = {-1, -1, -1, -1, -1, -1};  ///< x_min, x_max, y_min, y_max, z_min, z_max
+};
+
+/// A split shear box (`direct_shear:`): the upper walls move together along `direction`, the
+/// normal stress is held by `normal_wall`.
+struct DirectShearSpec {
+  std::vector<std::string> upper_walls;
+  std::vector<int> upper_indices;
+  std::string normal_wall;
+  int normal_index = -1;
+  Vec3 direction = Vec3::UnitX();
+  double area = 0.0;        ///< nominal shear-plane area [m²]
+  std::string from_stage;   ///< shear displacement measured from the start of this stage
+  int from_stage_index = 0;
+};
+
 struct CaseDescription {
   std::string source;     ///< case file path (messages)
   std::string text;       ///< the case file as read (written to the output)
@@ -234,6 +270,8 @@ struct CaseDescription {
   std::optional<MeshSpec> mesh;
   std::optional<CouplingSpec> coupling;
   std::vector<StageSpec> stages;
+  std::optional<TriaxialSpec> triaxial;
+  std::optional<DirectShearSpec> direct_shear;
   OutputSpec outputs;
   std::vector<ReferenceSpec> references;
 };

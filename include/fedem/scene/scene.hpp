@@ -10,6 +10,7 @@
 #include "fedem/de/solver.hpp"
 #include "fedem/fe/relaxation_solver.hpp"
 #include "fedem/scene/case_description.hpp"
+#include "fedem/scene/calibration_measures.hpp"
 #include "fedem/scene/sample_preparation.hpp"
 
 namespace fedem::scene {
@@ -44,6 +45,16 @@ class Scene {
   /// Measure the recorded series into `row` (size series().size()); `stage` is the stage index.
   void measure(int stage, std::vector<double>& row) const;
 
+  /// One measurement cell of a stress profile.
+  struct CellSample {
+    double distance = 0.0;       ///< of the cell centre from the line's start [m]
+    Vec3 centre = Vec3::Zero();  ///< [m]
+    Mat3 stress = Mat3::Zero();  ///< average contact stress, compression positive [Pa]
+    Index contacts = 0;
+  };
+  /// The cells of an outputs.stress_cells entry, measured now (only when asked: stage ends).
+  [[nodiscard]] std::vector<CellSample> stress_profile(const StressCellSpec& spec) const;
+
   /// Largest relative stress error of the servo walls (0 without any).
   [[nodiscard]] double servo_error() const;
   /// Constraint group of a node set (−1 if not constrained).
@@ -55,7 +66,9 @@ class Scene {
 
  private:
   enum class Quantity { kTime, kStage, kSteps, kUnbalanced, kKinetic, kWallStress, kWallPosition, kFeResidual,
-                        kClampDisplacement, kClampForce, kClampStrain, kClampForcePerWidth, kSetForce };
+                        kClampDisplacement, kClampForce, kClampStrain, kClampForcePerWidth, kSetForce, kAxialStrain,
+                        kVolumetricStrain, kSigma1, kSigma3, kDeviator, kTriaxialFriction, kShearDisplacement,
+                        kShearStress, kNormalStress, kShearFriction };
   struct Column {
     Quantity quantity;
     int index = 0;      // wall or constraint group
@@ -71,6 +84,9 @@ class Scene {
   std::vector<Column> columns_;
   std::vector<Vec3> initial_positions_;
   std::optional<SamplePreparationReport> preparation_;
+  // Calibration tests (triaxial:, direct_shear:), see fedem/scene/calibration_measures.hpp.
+  std::optional<TriaxialCell> triaxial_;
+  std::optional<ShearBox> shear_box_;
 };
 
 }  // namespace fedem::scene
