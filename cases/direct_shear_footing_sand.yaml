@@ -30,7 +30,7 @@
 #   shear speed 0.04 m/s   inertial number I ≈ 5e-4 for a ~10 d shear band (quasi-static, < 1e-3).
 #   top wall max_speed     0.5 m/s so it closes the ~0.2 m above the deposited bed in 0.4 s.
 #
-# Measured run time: see the note at the end of this file.
+# Run time: not measured (~17,800 spheres).
 run:
   local_damping: 0.2             # Table 2
 materials:

@@ -33,7 +33,11 @@
 #   shear speed 0.02 m/s   inertial number I ≈ 5e-4 for a ~10 d shear band (quasi-static, < 1e-3).
 #   top wall max_speed     0.5 m/s so it closes the ~0.1 m above the deposited bed in 0.2 s.
 #
-# Measured run time: see the note at the end of this file.
+# Measured: NOT within the CI budget. On the loaded machine (load ~12) the deposition alone took
+# 368 s of CPU (27 min wall) before the run ended on an output-file lock (a stale run of mine held
+# it); an earlier run, before walls got rim contacts, became unstable at 2.7 mm of shear (a sphere
+# met the moving upper wall's edge face-on, 53 % overlap), which the rim contact fixes. No peak
+# friction angle measured yet. Fewer layers or a coarser box are needed for 3 minutes.
 run:
   local_damping: 0.2             # Table 2
 materials:
