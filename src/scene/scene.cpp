@@ -14,26 +14,34 @@
 namespace fedem::scene {
 namespace {
 
-/// z range [m] of each geogrid layer (fe.geogrid.layers), or of the whole mesh.
+/// Elements of each geogrid layer (the element sets `layer<k>` of fe.geogrid.layers), or the
+/// whole mesh as one layer.
+std::vector<std::vector<Index>> layer_elements(const CaseDescription& c) {
+  const fe::Mesh& mesh = c.mesh->mesh;
+  std::vector<std::vector<Index>> layers;
+  if (c.mesh->layer_offsets.empty()) {
+    std::vector<Index> all(static_cast<std::size_t>(mesh.element_count()));
+    for (Index e = 0; e < mesh.element_count(); ++e) all[static_cast<std::size_t>(e)] = e;
+    layers.push_back(std::move(all));
+  } else {
+    for (std::size_t k = 0; k < c.mesh->layer_offsets.size(); ++k)
+      layers.push_back(mesh.element_sets.at("layer" + std::to_string(k)));
+  }
+  return layers;
+}
+
+/// z range [m] of each layer, in ascending order.
 std::vector<std::pair<double, double>> mesh_layer_z_ranges(const CaseDescription& c) {
   const fe::Mesh& mesh = c.mesh->mesh;
-  auto range = [&](const std::vector<Index>& elements) {
+  std::vector<std::pair<double, double>> out;
+  for (const std::vector<Index>& elements : layer_elements(c)) {
     std::pair<double, double> r{1e300, -1e300};
     for (Index e : elements)
       for (Index n : mesh.elements[static_cast<std::size_t>(e)]) {
         r.first = std::min(r.first, mesh.nodes[static_cast<std::size_t>(n)].z());
         r.second = std::max(r.second, mesh.nodes[static_cast<std::size_t>(n)].z());
       }
-    return r;
-  };
-  std::vector<std::pair<double, double>> out;
-  if (c.mesh->layer_offsets.empty()) {
-    std::vector<Index> all(static_cast<std::size_t>(mesh.element_count()));
-    for (Index e = 0; e < mesh.element_count(); ++e) all[static_cast<std::size_t>(e)] = e;
-    out.push_back(range(all));
-  } else {
-    for (std::size_t k = 0; k < c.mesh->layer_offsets.size(); ++k)
-      out.push_back(range(mesh.element_sets.at("layer" + std::to_string(k))));
+    out.push_back(r);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -196,16 +204,7 @@ void Scene::build_fe() {
     const Vec3 share = l.force / static_cast<double>(nodes.size());
     for (Index n : nodes) fe_->set_nodal_load(n, share);
   }
-  // Geogrid layers (their element sets `layer<k>`), or the whole mesh as one layer.
-  const fe::Mesh& mesh = c.mesh->mesh;
-  if (c.mesh->layer_offsets.empty()) {
-    std::vector<Index> all(static_cast<std::size_t>(mesh.element_count()));
-    for (Index e = 0; e < mesh.element_count(); ++e) all[static_cast<std::size_t>(e)] = e;
-    layer_elements_.push_back(std::move(all));
-  } else {
-    for (std::size_t k = 0; k < c.mesh->layer_offsets.size(); ++k)
-      layer_elements_.push_back(mesh.element_sets.at("layer" + std::to_string(k)));
-  }
+  layer_elements_ = layer_elements(c);
 }
 
 void Scene::build_columns() {
