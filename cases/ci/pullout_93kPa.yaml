@@ -52,17 +52,17 @@ stages:
     walls:
       - {wall: z_min, control: servo, stress: 93e3}
       - {wall: z_max, control: servo, stress: 93e3}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 300000}
     check_every: 1000
   - name: pull to 2.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 5.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
 outputs:

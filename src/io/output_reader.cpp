@@ -1,5 +1,6 @@
 #include "fedem/io/output_reader.hpp"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "detail/hdf5_util.hpp"
@@ -58,6 +59,20 @@ OutputSeries OutputFile::series(const std::string& name) const {
 std::string OutputFile::attribute(const std::string& name) const {
   if (H5Aexists(impl_->file.get(), name.c_str()) <= 0) return "";
   return detail::read_string_attribute(impl_->file.get(), name);
+}
+
+OutputProfile OutputFile::profile(const std::string& name, long stage) const {
+  char group[32];
+  std::snprintf(group, sizeof group, "stage_%03ld", stage);
+  const std::string where = "/profiles/" + name + "/" + group;
+  if (!detail::exists(impl_->file.get(), where))
+    throw InputError(path_ + ": no profile '" + name + "' at stage " + std::to_string(stage) + " (" + where + ")");
+  OutputProfile p;
+  p.s = detail::read_doubles(impl_->file.get(), where + "/s");
+  p.displacement = detail::read_doubles(impl_->file.get(), where + "/displacement");
+  if (detail::exists(impl_->file.get(), where + "/tension"))
+    p.tension = detail::read_doubles(impl_->file.get(), where + "/tension");
+  return p;
 }
 
 long OutputFile::stage_count() const {

@@ -22,8 +22,28 @@ foreach(_case ${_ci_cases})
            COMMAND ${CMAKE_COMMAND} -DFEDEM_RUN=$<TARGET_FILE:fedem-run> -DCASE=${_case} -DWORK=${_work}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case.cmake)
   # 3 minutes is the cases' budget on 2 cores; the timeout leaves room for a loaded machine.
-  set_tests_properties(regression_${_name} PROPERTIES LABELS "regression;${_module}" TIMEOUT 900)
+  # Each run is also a fixture: the paper-statement tests below read its output.
+  set_tests_properties(regression_${_name} PROPERTIES LABELS "regression;${_module}" TIMEOUT 900
+                       FIXTURES_SETUP ci_${_name})
 endforeach()
+
+# The paper's qualitative statements (paper_statements_test.cpp), checked on the outputs of the
+# runs above: one CTest per group, requiring the runs it reads (ctest -R runs them first).
+add_executable(test_regression_paper_statements paper_statements_test.cpp)
+target_link_libraries(test_regression_paper_statements PRIVATE fedem::io GTest::gtest GTest::gtest_main)
+fedem_set_warnings(test_regression_paper_statements)
+function(fedem_add_statement_test group)
+  set(_fixtures "")
+  foreach(_case ${ARGN})
+    list(APPEND _fixtures ci_${_case})
+  endforeach()
+  add_test(NAME regression_statements_${group}
+           COMMAND test_regression_paper_statements --gtest_filter=${group}.*)
+  set_tests_properties(regression_statements_${group} PROPERTIES LABELS "regression;coupling" TIMEOUT 120
+                       FIXTURES_REQUIRED "${_fixtures}"
+                       ENVIRONMENT "FEDEM_REGRESSION_DIR=${CMAKE_CURRENT_BINARY_DIR}")
+endfunction()
+fedem_add_statement_test(PulloutStatements pullout_49kPa pullout_93kPa)
 
 # The checker itself must fail on a case it cannot pass: an exceeded tolerance, and a reference
 # that compares no point (which would otherwise pass on zero error).

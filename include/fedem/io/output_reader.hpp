@@ -16,6 +16,16 @@ struct OutputSeries {
   std::vector<double> values;
 };
 
+/// A profile recorded at one stage end (/profiles/<name>/stage_NNN): the FE displacement at the
+/// mesh nodes along a line, and with `quantity: tension` the members' mean section force there.
+struct OutputProfile {
+  std::vector<double> s;             ///< distance along the line from its start point [m]
+  std::vector<double> displacement;  ///< K×3 row-major nodal displacement [m]
+  std::vector<double> tension;       ///< K mean longitudinal section force P [N] (empty if not recorded)
+  /// Displacement component `axis` (0 x, 1 y, 2 z) of point k [m].
+  [[nodiscard]] double u(std::size_t k, int axis) const { return displacement[3 * k + static_cast<std::size_t>(axis)]; }
+};
+
 class OutputFile {
  public:
   /// Opens `path`; throws InputError naming it if it is missing or not a fedem output
@@ -33,6 +43,9 @@ class OutputFile {
   /// Root string attribute (case_file, case_text, case_effective, fedem_version, build_type,
   /// compiler); "" if absent.
   [[nodiscard]] std::string attribute(const std::string& name) const;
+  /// The profile `name` recorded at the end of stage `stage` (0-based); throws InputError naming
+  /// the file, profile and stage if it was not recorded.
+  [[nodiscard]] OutputProfile profile(const std::string& name, long stage) const;
   /// Number of finished stages in /stages.
   [[nodiscard]] long stage_count() const;
   /// True if the run wrote its summary group (it finished).

@@ -1,0 +1,121 @@
+/// The paper's qualitative findings (§3.3, §4.2), checked on the outputs of the regression runs
+/// of cases/ci (tests/regression/CMakeLists.txt runs them first as CTest fixtures and points
+/// FEDEM_REGRESSION_DIR at their folders, <dir>/<case>/out.h5). These are statements about
+/// fedem's own results, independent of the reference curves: where one stopped holding, the
+/// figures printed by the failure say by how much.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fedem/io/output_reader.hpp"
+
+namespace {
+
+using fedem::io::OutputFile;
+
+/// Output of the regression run of cases/ci/<name>.yaml.
+std::string run_output(const std::string& name) {
+  const char* dir = std::getenv("FEDEM_REGRESSION_DIR");
+  if (dir == nullptr) throw std::runtime_error("FEDEM_REGRESSION_DIR is not set (run this test through ctest)");
+  return (std::filesystem::path(dir) / name / "out.h5").string();
+}
+
+/// Values of `series` at the stage ends of a run, with the stage index of each.
+struct StageEnds {
+  std::vector<long> stage;
+  std::vector<double> value;
+};
+
+StageEnds stage_ends(const OutputFile& f, const std::string& series) {
+  const std::vector<double> stage = f.series("stage").values;
+  const std::vector<double> v = f.series(series).values;
+  StageEnds e;
+  for (std::size_t row : fedem::io::stage_end_rows(stage)) {
+    e.stage.push_back(static_cast<long>(stage[row]));
+    e.value.push_back(v[row]);
+  }
+  return e;
+}
+
+/// Stage-end rows of a pullout run where the clamp has moved (the pull stages; the
+/// consolidation ends at zero displacement and zero force).
+std::vector<std::size_t> pull_stage_ends(const OutputFile& f) {
+  const StageEnds d = stage_ends(f, "clamp_displacement");
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k < d.value.size(); ++k)
+    if (d.value[k] > 1e-4) rows.push_back(k);
+  return rows;
+}
+
+// §3.3, Fig. 5: the pullout resistance at 93 kPa exceeds that at 49 kPa at every frontal
+// displacement. The two CI cases pull in the same increments, so their stage ends pair up.
+TEST(PulloutStatements, HigherNormalStressGivesHigherPulloutForce) {
+  const OutputFile low(run_output("pullout_49kPa")), high(run_output("pullout_93kPa"));
+  const StageEnds d_low = stage_ends(low, "clamp_displacement"), d_high = stage_ends(high, "clamp_displacement");
+  const StageEnds f_low = stage_ends(low, "clamp_force_per_width"), f_high = stage_ends(high, "clamp_force_per_width");
+  const std::vector<std::size_t> pulls = pull_stage_ends(low);
+  ASSERT_GE(pulls.size(), 2u) << "the 49 kPa run has fewer than two pull stages";
+  ASSERT_EQ(d_low.value.size(), d_high.value.size()) << "the two runs have different stages";
+  for (std::size_t k : pulls) {
+    ASSERT_NEAR(d_low.value[k], d_high.value[k], 1e-6) << "stage " << k << " ends at different clamp displacements";
+    EXPECT_GT(f_high.value[k], f_low.value[k])
+        << "at " << d_low.value[k] * 1e3 << " mm: 93 kPa " << f_high.value[k] << " N/m, 49 kPa " << f_low.value[k] << " N/m";
+  }
+}
+
+// §3.3, Fig. 8: friction on the grid surface carries more of the pullout force than bearing on
+// the transverse members, at every stage (Eq. 13 split, both normal stresses).
+TEST(PulloutStatements, FrictionExceedsBearingAtEveryPullStage) {
+  for (const std::string name : {"pullout_49kPa", "pullout_93kPa"}) {
+    const OutputFile f(run_output(name));
+    const StageEnds ff = stage_ends(f, "friction_resistance"), fb = stage_ends(f, "bearing_resistance");
+    const std::vector<std::size_t> pulls = pull_stage_ends(f);
+    ASSERT_GE(pulls.size(), 2u) << name;
+    for (std::size_t k : pulls) {
+      EXPECT_GT(ff.value[k], 0.0) << name << " stage " << k << ": no friction resistance";
+      EXPECT_GT(ff.value[k], fb.value[k]) << name << " stage " << k << ": F_f " << ff.value[k] << " N, F_bt " << fb.value[k] << " N";
+    }
+  }
+}
+
+// §3.3, Figs. 6 and 7: the grid's horizontal displacement and the members' tensile force P are
+// largest at the front (the clamped end) and decrease towards the rear; past the middle of the
+// grid P is small. "Small" is read here as below half of the front value (the paper gives no
+// number); the CI grid is 6 transverse members (0.16 m) long, so its rear still moves (the
+// paper's 0.5 m grid barely does), and only P is held to the "small" reading.
+TEST(PulloutStatements, DisplacementAndTensionLargestAtTheFront) {
+  for (const std::string name : {"pullout_49kPa", "pullout_93kPa"}) {
+    const OutputFile f(run_output(name));
+    const long last = f.stage_count() - 1;
+    ASSERT_GE(last, 1) << name;
+    const fedem::io::OutputProfile p = f.profile("member0", last);
+    ASSERT_FALSE(p.s.empty()) << name;
+    ASSERT_EQ(p.tension.size(), p.s.size()) << name << ": the profile records no tension";
+    const double length = *std::max_element(p.s.begin(), p.s.end());
+    // Pull along -x: the displacement towards the pull is -u_x.
+    double front_u = 0.0, front_p = 0.0;
+    for (std::size_t k = 0; k < p.s.size(); ++k)
+      if (p.s[k] == 0.0) {
+        front_u = std::max(front_u, -p.u(k, 0));
+        if (std::isfinite(p.tension[k])) front_p = std::max(front_p, p.tension[k]);
+      }
+    ASSERT_GT(front_u, 0.0) << name << ": the front did not move towards the pull";
+    ASSERT_GT(front_p, 0.0) << name << ": no tension at the front";
+    for (std::size_t k = 0; k < p.s.size(); ++k) {
+      EXPECT_LE(-p.u(k, 0), front_u + 1e-12) << name << " at s = " << p.s[k] << " m";
+      if (!std::isfinite(p.tension[k])) continue;
+      EXPECT_LE(p.tension[k], front_p) << name << " at s = " << p.s[k] << " m";
+      if (p.s[k] > 0.5 * length) {
+        EXPECT_LT(p.tension[k], 0.5 * front_p)
+            << name << " at s = " << p.s[k] << " m: P " << p.tension[k] << " N against " << front_p << " N at the front";
+      }
+    }
+  }
+}
+
+}  // namespace
