@@ -70,10 +70,16 @@ outputs:
   profiles:                     # Figs. 6 and 7: along longitudinal member 0
     - {name: member0, point: [0.01684, 0.01875, 0.0304], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
 references:
-  # fedem's own run of this case (header of the CSV). Tolerance: 10 % of the largest force on the
-  # converged stage ends. The run is bitwise reproducible with one build on one machine; another
-  # compiler or CPU changes round-off, and a granular trajectory then drifts to a different but
-  # equivalent sphere arrangement. That scatter has not been measured yet (next session: the
-  # same case over several seeds); 10 % is a stated guess, not a measured bound.
+  # fedem's own run of this case (header of the CSV). Tolerance: 35 % of the largest force on the
+  # converged stage ends, from the measured scatter between samples: the 49 kPa case over seeds
+  # 11-14 (same build) ended its pulls at 5779-6994 N/m (2.5 mm) and 8366-10342 N/m (5 mm)
+  # against 4553 and 8039 N/m for seed 49, a largest deviation of 30 % of the reference's largest
+  # force. Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
+  # machine, but any change of round-off (another compiler, a reordered sum) drifts the granular
+  # trajectory to a different, equivalent arrangement, and at 871 spheres that is as different as
+  # another seed. The session-2 references (875 spheres) no longer reproduced on this session's
+  # machine (871 spheres, 26 % off); the cause was not found (glibc's FMA and non-FMA libm paths
+  # and a perturbed heap give the same 871). This test therefore catches gross changes only;
+  # tests/regression/paper_statements_test.cpp checks the paper's statements on the same runs.
   - {name: ci_reference, file: reference/pullout_49kPa.csv, x: clamp_displacement, y: clamp_force_per_width,
-     tolerance: 0.10, tolerance_measure: max_rel, model_points: stage_ends}
+     tolerance: 0.35, tolerance_measure: max_rel, model_points: stage_ends}
