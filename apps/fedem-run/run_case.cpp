@@ -260,9 +260,6 @@ int run_case_main(int argc, char** argv) {
     io::read_sample_data(c);
     const int n_threads = threads >= 0 ? threads : c.run.threads;
     if (n_threads > 0) set_thread_count(n_threads);
-    if (resume && c.sample && c.mesh)
-      throw InputError(c.source + ": --resume: coupled runs write no checkpoint yet (their facet contact histories "
-                       "are not saved); rerun the case");
     scene::Scene scene(c);
 
     std::optional<io::Checkpoint> saved;
@@ -290,12 +287,6 @@ int run_case_main(int argc, char** argv) {
     std::signal(SIGINT, on_sigint);
     const auto outcome = runner.run(&g_interrupted, std::ref(printer), interrupt_at);
     std::signal(SIGINT, SIG_DFL);
-    if (outcome == scene::StageRunner::Outcome::kInterrupted && scene.has_coupling()) {
-      writer->flush();
-      std::cerr << "\nfedem-run: interrupted at stage " << runner.state().stage + 1 << "/" << c.stages.size()
-                << "; the output written so far is kept (coupled runs write no checkpoint yet)\n";
-      return kExitInterrupted;
-    }
     if (outcome == scene::StageRunner::Outcome::kInterrupted) {
       io::write_checkpoint(checkpoint, io::make_checkpoint(scene, runner.state()));
       writer->flush();

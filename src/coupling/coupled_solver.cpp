@@ -144,7 +144,15 @@ void CoupledSolver::update_broad_phase() {
     search = max_travel2 > skin2;
   }
   if (!search) return;
-  grid_.find_candidates(p.position, p.radius, skin_, all_offset_, all_facet_);
+  position_at_search_ = p.position;
+  collect_candidates();
+  contacts_.remap(active_);
+  ++searches_;
+}
+
+void CoupledSolver::collect_candidates() {
+  const de::ParticleSet& p = de_.particles();
+  grid_.find_candidates(position_at_search_, p.radius, skin_, all_offset_, all_facet_);
   // Compact to the active spheres (reused buffers) and collect the hot quads.
   active_.clear();
   cand_offset_.assign(1, 0);
@@ -169,9 +177,6 @@ void CoupledSolver::update_broad_phase() {
   }
   std::sort(hot_quads_.begin(), hot_quads_.end());
   if (facets_stale_) refresh_hot_quads();  // newly hot quads may be behind the nodes
-  contacts_.remap(active_);
-  position_at_search_ = p.position;
-  ++searches_;
 }
 
 void CoupledSolver::choose_steps() {

@@ -25,6 +25,20 @@ void FacetContactList::clear() {
   stats_ = {};
 }
 
+void FacetContactList::restore(std::span<const FacetContactRecord> records, const FacetContactStatistics& statistics,
+                               std::span<const Index> active) {
+  records_.assign(records.begin(), records.end());
+  stats_ = statistics;
+  offset_.assign(active.size() + 1, 0);
+  std::size_t r = 0;
+  for (std::size_t a = 0; a < active.size(); ++a) {
+    while (r < records_.size() && records_[r].sphere == active[a]) ++r;
+    offset_[a + 1] = static_cast<Index>(r);
+  }
+  if (r != records_.size())
+    throw InputError("facet contacts: saved contacts are not of the active spheres, in their order");
+}
+
 void FacetContactList::remap(std::span<const Index> active) {
   // records_ is in ascending sphere order, `active` ascending: one merge walk into the spare
   // buffers, then swapped in (no allocation once the buffers have grown).

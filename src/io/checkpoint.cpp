@@ -280,6 +280,106 @@ fe::RelaxationState get_fe(hid_t f) {
   return s;
 }
 
+void put_coupled(hid_t f, const coupling::CoupledState& s) {
+  H5Handle g = detail::create_group(f, "coupled");
+  {
+    H5Handle c = detail::create_group(g.get(), "facet_contacts");
+    std::vector<Index> sphere, patch, quad;
+    std::vector<double> xi, eta, overlap, normal_force, kn, kt;
+    std::vector<Vec3> normal, point, force, shear, rolling, history_normal;
+    for (const coupling::FacetContactRecord& r : s.contacts) {
+      sphere.push_back(r.sphere);
+      patch.push_back(r.patch);
+      quad.push_back(r.quad);
+      xi.push_back(r.xi);
+      eta.push_back(r.eta);
+      overlap.push_back(r.overlap);
+      normal_force.push_back(r.normal_force);
+      kn.push_back(r.kn);
+      kt.push_back(r.kt);
+      normal.push_back(r.normal);
+      point.push_back(r.point);
+      force.push_back(r.force);
+      shear.push_back(r.history.shear_force);
+      rolling.push_back(r.history.rolling_angle);
+      history_normal.push_back(r.history.normal);
+    }
+    const hid_t h = c.get();
+    put_ints(h, "sphere", sphere);
+    put_ints(h, "patch", patch);
+    put_ints(h, "quad", quad);
+    put_doubles(h, "xi", xi);
+    put_doubles(h, "eta", eta);
+    put_doubles(h, "overlap", overlap);
+    put_doubles(h, "normal_force", normal_force);
+    put_doubles(h, "kn", kn);
+    put_doubles(h, "kt", kt);
+    put_vec3s(h, "normal", normal);
+    put_vec3s(h, "point", point);
+    put_vec3s(h, "force", force);
+    put_vec3s(h, "shear_force", shear);
+    put_vec3s(h, "rolling_angle", rolling);
+    put_vec3s(h, "history_normal", history_normal);
+    detail::write_attribute(h, "contacts", static_cast<long>(s.contact_statistics.contacts));
+    detail::write_attribute(h, "max_overlap_ratio", s.contact_statistics.max_overlap_ratio);
+    detail::write_attribute(h, "max_lambda", s.contact_statistics.max_lambda);
+  }
+  put_vec3s(g.get(), "node_positions_binned", s.node_positions_binned);
+  put_vec3s(g.get(), "position_at_search", s.position_at_search);
+  put_vector(g.get(), "interface_force", s.interface_force);
+  detail::write_attribute(g.get(), "substeps", static_cast<long>(s.substeps));
+  detail::write_attribute(g.get(), "searches", s.searches);
+  detail::write_attribute(g.get(), "narrow_phase_passes", s.narrow_phase_passes);
+}
+
+coupling::CoupledState get_coupled(hid_t f) {
+  H5Handle g = detail::open_group(f, "coupled");
+  coupling::CoupledState s;
+  {
+    H5Handle c = detail::open_group(g.get(), "facet_contacts");
+    const hid_t h = c.get();
+    const auto sphere = get_ints<Index>(h, "sphere"), patch = get_ints<Index>(h, "patch"), quad = get_ints<Index>(h, "quad");
+    const auto xi = detail::read_doubles(h, "xi"), eta = detail::read_doubles(h, "eta"),
+               overlap = detail::read_doubles(h, "overlap"), normal_force = detail::read_doubles(h, "normal_force"),
+               kn = detail::read_doubles(h, "kn"), kt = detail::read_doubles(h, "kt");
+    const auto normal = get_vec3s(h, "normal"), point = get_vec3s(h, "point"), force = get_vec3s(h, "force"),
+               shear = get_vec3s(h, "shear_force"), rolling = get_vec3s(h, "rolling_angle"),
+               history_normal = get_vec3s(h, "history_normal");
+    const std::size_t n = sphere.size();
+    for (std::size_t size : {patch.size(), quad.size(), xi.size(), eta.size(), overlap.size(), normal_force.size(),
+                             kn.size(), kt.size(), normal.size(), point.size(), force.size(), shear.size(),
+                             rolling.size(), history_normal.size()})
+      if (size != n) throw InputError("checkpoint: its facet contact arrays differ in length");
+    s.contacts.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      coupling::FacetContactRecord& r = s.contacts[k];
+      r.sphere = sphere[k];
+      r.patch = patch[k];
+      r.quad = quad[k];
+      r.xi = xi[k];
+      r.eta = eta[k];
+      r.overlap = overlap[k];
+      r.normal_force = normal_force[k];
+      r.kn = kn[k];
+      r.kt = kt[k];
+      r.normal = normal[k];
+      r.point = point[k];
+      r.force = force[k];
+      r.history = {shear[k], rolling[k], history_normal[k]};
+    }
+    s.contact_statistics.contacts = static_cast<Index>(detail::read_long_attribute(h, "contacts"));
+    s.contact_statistics.max_overlap_ratio = detail::read_double_attribute(h, "max_overlap_ratio");
+    s.contact_statistics.max_lambda = detail::read_double_attribute(h, "max_lambda");
+  }
+  s.node_positions_binned = get_vec3s(g.get(), "node_positions_binned");
+  s.position_at_search = get_vec3s(g.get(), "position_at_search");
+  s.interface_force = get_vector(g.get(), "interface_force");
+  s.substeps = static_cast<int>(detail::read_long_attribute(g.get(), "substeps"));
+  s.searches = detail::read_long_attribute(g.get(), "searches");
+  s.narrow_phase_passes = detail::read_long_attribute(g.get(), "narrow_phase_passes");
+  return s;
+}
+
 void put_runner(hid_t f, const scene::RunnerState& r) {
   H5Handle g = detail::create_group(f, "runner");
   const hid_t h = g.get();
@@ -341,6 +441,7 @@ Checkpoint make_checkpoint(const scene::Scene& scene, const scene::RunnerState& 
   c.runner = runner;
   if (scene.has_de()) c.de = scene.de().save_state();
   if (scene.has_fe()) c.fe = scene.fe().save_state();
+  if (scene.has_facets()) c.coupled = scene.coupled().save_state();
   c.protocol = scene.protocol_state();
   return c;
 }
@@ -348,10 +449,12 @@ Checkpoint make_checkpoint(const scene::Scene& scene, const scene::RunnerState& 
 void restore_checkpoint(scene::Scene& scene, const Checkpoint& c) {
   if (c.case_effective != scene.description().effective)
     throw InputError(scene.description().source + ": the case differs from the one the checkpoint was written for");
-  if (scene.has_de() != c.de.has_value() || scene.has_fe() != c.fe.has_value())
+  if (scene.has_de() != c.de.has_value() || scene.has_fe() != c.fe.has_value() ||
+      scene.has_facets() != c.coupled.has_value())
     throw InputError("checkpoint: its solvers do not match the case");
   if (c.de) scene.de().restore_state(*c.de);
   if (c.fe) scene.fe().restore_state(*c.fe);
+  if (c.coupled) scene.coupled().restore_state(*c.coupled);  // after both solvers: it reads their states
   scene.restore_protocol_state(c.protocol);
 }
 
@@ -365,8 +468,10 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     put_runner(f.get(), c.runner);
     detail::write_attribute(f.get(), "footing_moving", static_cast<long>(c.protocol.footing_moving));
     detail::write_attribute(f.get(), "footing_target", c.protocol.footing_target);
+    put_vec3s(f.get(), "clamp_direction", {c.protocol.clamp_direction});
     if (c.de) put_de(f.get(), *c.de);
     if (c.fe) put_fe(f.get(), *c.fe);
+    if (c.coupled) put_coupled(f.get(), *c.coupled);
   }
   std::filesystem::rename(tmp, path);
 }
@@ -383,7 +488,11 @@ Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription
     c.runner = get_runner(f.get());
     c.protocol.footing_moving = detail::read_long_attribute(f.get(), "footing_moving") != 0;
     c.protocol.footing_target = detail::read_double_attribute(f.get(), "footing_target");
+    const std::vector<Vec3> clamp = get_vec3s(f.get(), "clamp_direction");
+    if (clamp.size() != 1) throw InputError(path + ": malformed checkpoint (clamp_direction)");
+    c.protocol.clamp_direction = clamp[0];
     if (H5Lexists(f.get(), "fe", H5P_DEFAULT) > 0) c.fe = get_fe(f.get());
+    if (H5Lexists(f.get(), "coupled", H5P_DEFAULT) > 0) c.coupled = get_coupled(f.get());
     if (H5Lexists(f.get(), "de", H5P_DEFAULT) > 0) {
       std::vector<std::string> names;
       for (const scene::WallSpec& w : description.walls) names.push_back(w.wall.name);

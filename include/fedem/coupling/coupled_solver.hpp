@@ -41,6 +41,10 @@
 ///
 /// A scene without an FE solver (or with an empty mesh) builds no facets and runs no facet
 /// search: step() is one plain DE step.
+///
+/// Checkpoints (fedem/coupling/coupled_state.hpp, src/coupling/coupled_state.cpp): between two
+/// FE steps, save_state() takes what the solver carries to the next step; restore_state()
+/// continues from it bitwise identically once the DE and FE solvers are restored.
 #include <chrono>
 #include <span>
 #include <vector>
@@ -55,6 +59,8 @@
 #include "fedem/fe/relaxation_solver.hpp"
 
 namespace fedem::coupling {
+
+struct CoupledState;
 
 struct CouplingSettings {
   /// n: DE steps per FE step; 0 = automatic (largest allowed with physical FE masses, 1 with
@@ -129,10 +135,19 @@ class CoupledSolver {
   /// Eq. 13 split of the current facet contacts along `pull_direction`.
   [[nodiscard]] ResistanceSplit resistance(const Vec3& pull_direction = Vec3::UnitX(), double alignment = 0.9) const;
 
+  // ---- Checkpoints --------------------------------------------------------------------------
+  /// The state carried to the next FE step (call between steps, after initialize()).
+  [[nodiscard]] CoupledState save_state() const;
+  /// Continue from a saved state. The DE and FE solvers must already hold their restored
+  /// states; this solver must have been initialised on the same scene. Throws InputError when
+  /// the state does not fit it (particle or node count, contacts of inactive spheres).
+  void restore_state(const CoupledState& state);
+
  private:
   void choose_steps();
   void de_substep();
   void update_broad_phase();
+  void collect_candidates();  // active spheres, their candidates and the hot quads, from the grid
   bool load_fe_state();  // true when a node position changed
   void refresh_hot_quads();
   void refresh_all_facets() const;

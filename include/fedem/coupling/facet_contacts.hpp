@@ -94,6 +94,11 @@ class FacetContactList {
   [[nodiscard]] const FacetContactStatistics& statistics() const { return stats_; }
   [[nodiscard]] Index size() const { return static_cast<Index>(records_.size()); }
   void clear();
+  /// Take saved contacts and statistics of a last evaluation for the active spheres it was
+  /// made with (checkpoints). Throws InputError if a contact's sphere is not in `active` or the
+  /// contacts are not in active-sphere order.
+  void restore(std::span<const FacetContactRecord> records, const FacetContactStatistics& statistics,
+               std::span<const Index> active);
 
  private:
   template <de::Rolling R>

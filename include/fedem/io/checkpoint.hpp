@@ -1,12 +1,14 @@
 #pragma once
 /// Checkpoints: the full state of an interrupted run (solver states with contact histories,
-/// walls, FE state, the stage index and counters), so that `--resume` continues bitwise
-/// identically to an uninterrupted run. Stored as HDF5 next to the output (OUT.h5.checkpoint),
+/// walls, FE state, in a coupled run the facet contacts with their histories and the broad
+/// phase's search state, the stage index and counters), so that `--resume` continues bitwise
+/// identically to an uninterrupted run. A coupled run is saved between two FE steps. Stored as HDF5 next to the output (OUT.h5.checkpoint),
 /// written through a temporary file and a rename; the case it belongs to is stored with it and
 /// must match on resume.
 #include <optional>
 #include <string>
 
+#include "fedem/coupling/coupled_state.hpp"
 #include "fedem/de/solver_state.hpp"
 #include "fedem/fe/relaxation_state.hpp"
 #include "fedem/scene/stage_runner.hpp"
@@ -18,6 +20,7 @@ struct Checkpoint {
   scene::RunnerState runner;
   std::optional<de::SolverState> de;
   std::optional<fe::RelaxationState> fe;
+  std::optional<coupling::CoupledState> coupled;  ///< coupled scenes with facets only
   scene::Scene::ProtocolState protocol;
 };
 

@@ -60,11 +60,13 @@ class Scene {
   struct ProtocolState {
     bool footing_moving = false;  ///< a footing velocity stage is still travelling
     double footing_target = 0.0;  ///< its settlement target [m]
+    Vec3 clamp_direction = Vec3::UnitX();  ///< pull direction of the last clamp stage (clamp series)
   };
-  [[nodiscard]] ProtocolState protocol_state() const { return {footing_moving_, footing_target_}; }
+  [[nodiscard]] ProtocolState protocol_state() const { return {footing_moving_, footing_target_, clamp_direction_}; }
   void restore_protocol_state(const ProtocolState& s) {
     footing_moving_ = s.footing_moving;
     footing_target_ = s.footing_target;
+    clamp_direction_ = s.clamp_direction;
   }
 
   /// The series recorded (outputs.series, or all available), in column order.

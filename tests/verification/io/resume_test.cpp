@@ -1,6 +1,6 @@
 // Interrupt and resume: a run stopped between two steps (the SIGINT path: checkpoint, exit 130)
 // and continued with --resume writes an output whose every dataset is bitwise identical to an
-// uninterrupted run's (the summary's timings excepted), for DE and FE-only cases.
+// uninterrupted run's (the summary's timings excepted), for DE-only, FE-only and coupled cases.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "unit/cli/cli_support.hpp"
+#include "unit/io/small_coupled_case.hpp"
 
 namespace {
 
@@ -61,9 +62,12 @@ std::map<std::string, std::string> datasets(const std::string& file, const std::
 }
 
 /// Run uninterrupted and interrupted-at-`step` + resumed; compare everything bitwise.
-void expect_resume_identical(const std::string& case_text, long step, const std::string& extra = "") {
+/// `files`: further files the case reads (name, text).
+void expect_resume_identical(const std::string& case_text, long step, const std::string& extra = "",
+                             const std::vector<std::pair<std::string, std::string>>& files = {}) {
   ScratchDir dir;
   write_file(dir.file("case.yaml"), case_text);
+  for (const auto& [name, text] : files) write_file(dir.file(name), text);
   const auto full = run_fedem(dir.path().string(), "case.yaml -o full.h5 -q " + extra);
   ASSERT_EQ(full.status, 0) << full.output;
   const auto cut = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q --test-interrupt-at-step " + std::to_string(step) + " " + extra);
@@ -116,6 +120,13 @@ TEST(Resume, FeCaseInterruptedWhileTheClampMoves) {
       "    check_every: 10\n"
       "outputs: {every_steps: 20, profiles: [{name: centre, point: [0, 0.0075, 0], direction: [1, 0, 0], tolerance: 1.0}]}\n";
   expect_resume_identical(fe_case, 5);
+}
+
+TEST(Resume, CoupledCaseInterruptedWhileTheGridSlidesUnderTheSpheres) {
+  // Step 1300 is inside the pull stage (it starts at 800), between two records (every 60), with
+  // sliding sphere-facet contacts; the checkpoint holds their histories and the broad phase.
+  expect_resume_identical(fedem::test::small_coupled_case("sample.txt"), 1300, "",
+                          {{"sample.txt", fedem::test::small_coupled_sample()}});
 }
 
 }  // namespace
