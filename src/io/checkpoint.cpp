@@ -469,6 +469,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     detail::write_attribute(f.get(), "footing_moving", static_cast<long>(c.protocol.footing_moving));
     detail::write_attribute(f.get(), "footing_target", c.protocol.footing_target);
     put_vec3s(f.get(), "clamp_direction", {c.protocol.clamp_direction});
+    detail::write_attribute(f.get(), "triaxial_height", c.protocol.triaxial.height);
+    detail::write_attribute(f.get(), "triaxial_volume", c.protocol.triaxial.volume);
+    detail::write_attribute(f.get(), "shear_reference", c.protocol.shear_reference);
     if (c.de) put_de(f.get(), *c.de);
     if (c.fe) put_fe(f.get(), *c.fe);
     if (c.coupled) put_coupled(f.get(), *c.coupled);
@@ -491,6 +494,9 @@ Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription
     const std::vector<Vec3> clamp = get_vec3s(f.get(), "clamp_direction");
     if (clamp.size() != 1) throw InputError(path + ": malformed checkpoint (clamp_direction)");
     c.protocol.clamp_direction = clamp[0];
+    c.protocol.triaxial.height = detail::read_double_attribute(f.get(), "triaxial_height");
+    c.protocol.triaxial.volume = detail::read_double_attribute(f.get(), "triaxial_volume");
+    c.protocol.shear_reference = detail::read_double_attribute(f.get(), "shear_reference");
     if (H5Lexists(f.get(), "fe", H5P_DEFAULT) > 0) c.fe = get_fe(f.get());
     if (H5Lexists(f.get(), "coupled", H5P_DEFAULT) > 0) c.coupled = get_coupled(f.get());
     if (H5Lexists(f.get(), "de", H5P_DEFAULT) > 0) {

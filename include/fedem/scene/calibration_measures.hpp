@@ -29,6 +29,15 @@ class TriaxialCell {
   /// Take the current cell as the reference of the strains.
   void set_reference(const std::vector<de::Wall>& walls);
   [[nodiscard]] TriaxialState measure(const std::vector<de::Wall>& walls) const;
+  /// The strain reference (checkpoints): H0 [m], V0 [m³].
+  struct Reference {
+    double height = 0.0, volume = 0.0;
+  };
+  [[nodiscard]] Reference reference() const { return {h0_, v0_}; }
+  void restore_reference(const Reference& r) {
+    h0_ = r.height;
+    v0_ = r.volume;
+  }
 
  private:
   [[nodiscard]] Vec3 extent(const std::vector<de::Wall>& walls) const;  // Lx, Ly, Lz [m]
@@ -52,6 +61,9 @@ class ShearBox {
   explicit ShearBox(const DirectShearSpec& spec) : spec_(spec) {}
   void set_reference(const std::vector<de::Wall>& walls);
   [[nodiscard]] ShearState measure(const std::vector<de::Wall>& walls) const;
+  /// The displacement reference (checkpoints): the upper half's position along d at the start [m].
+  [[nodiscard]] double reference() const { return reference_; }
+  void restore_reference(double r) { reference_ = r; }
 
  private:
   DirectShearSpec spec_;

@@ -61,12 +61,19 @@ class Scene {
     bool footing_moving = false;  ///< a footing velocity stage is still travelling
     double footing_target = 0.0;  ///< its settlement target [m]
     Vec3 clamp_direction = Vec3::UnitX();  ///< pull direction of the last clamp stage (clamp series)
+    TriaxialCell::Reference triaxial;      ///< strain reference, set at triaxial.from_stage
+    double shear_reference = 0.0;          ///< shear displacement reference, set at direct_shear.from_stage [m]
   };
-  [[nodiscard]] ProtocolState protocol_state() const { return {footing_moving_, footing_target_, clamp_direction_}; }
+  [[nodiscard]] ProtocolState protocol_state() const {
+    return {footing_moving_, footing_target_, clamp_direction_, triaxial_ ? triaxial_->reference() : TriaxialCell::Reference{},
+            shear_box_ ? shear_box_->reference() : 0.0};
+  }
   void restore_protocol_state(const ProtocolState& s) {
     footing_moving_ = s.footing_moving;
     footing_target_ = s.footing_target;
     clamp_direction_ = s.clamp_direction;
+    if (triaxial_) triaxial_->restore_reference(s.triaxial);
+    if (shear_box_) shear_box_->restore_reference(s.shear_reference);
   }
 
   /// The series recorded (outputs.series, or all available), in column order.

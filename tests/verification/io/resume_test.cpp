@@ -122,6 +122,36 @@ TEST(Resume, FeCaseInterruptedWhileTheClampMoves) {
   expect_resume_identical(fe_case, 5);
 }
 
+TEST(Resume, TriaxialCaseInterruptedWhileShearingKeepsItsStrainReference) {
+  // ~220 spheres consolidated by servo walls (about 30,000 steps), then strained by the top
+  // wall; the strains are measured from the cell at the start of the shear stage, a reference
+  // the checkpoint must carry (a fresh scene has the initial cell's).
+  const std::string triaxial_case =
+      "run: {threads: 1, gravity: [0, 0, 0]}\n"
+      "materials:\n"
+      "  particle: {young_modulus: 1.0e8, stiffness_ratio: 0.1, friction_angle: 28.369, density: 2640}\n"
+      "  wall: {young_modulus: 1.0e8}\n"
+      "sample:\n"
+      "  source: generate\n"
+      "  generate: {box_min: [0, 0, 0], box_max: [0.04, 0.04, 0.04], distribution: uniform, mean_radius: 2.5e-3,\n"
+      "             radius_spread: 0.3e-3, seed: 3}\n"
+      "box: {min: [0, 0, 0], max: [0.04, 0.04, 0.04]}\n"
+      "triaxial: {from_stage: shear}\n"
+      "stages:\n"
+      "  - name: consolidate\n"
+      "    walls:\n"
+      "      - {wall: x_max, control: servo, stress: 20.0e3}\n"
+      "      - {wall: y_max, control: servo, stress: 20.0e3}\n"
+      "      - {wall: z_max, control: servo, stress: 20.0e3}\n"
+      "    tolerances: {unbalanced_force: 0.02, servo_stress: 0.01}\n"
+      "    limits: {max_steps: 300000}\n"
+      "  - name: shear\n"
+      "    walls: [{wall: z_max, control: velocity, velocity: [0, 0, -0.02]}]\n"
+      "    duration: 0.03\n"
+      "outputs: {every_steps: 500}\n";
+  expect_resume_identical(triaxial_case, 34567);
+}
+
 TEST(Resume, CoupledCaseInterruptedWhileTheGridSlidesUnderTheSpheres) {
   // Step 1300 is inside the pull stage (it starts at 800), between two records (every 60), with
   // sliding sphere-facet contacts; the checkpoint holds their histories and the broad phase.
