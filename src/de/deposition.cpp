@@ -20,6 +20,7 @@ void check(const DepositionSettings& s, int layers) {
     if (!ok) throw InputError(std::string("deposition settings: ") + what);
   };
   need(layers >= 0, "the number of layers must be >= 0");
+  need(s.first_layer >= 0, "first_layer must be >= 0");
   need(s.layer_thickness > 0.0, "layer_thickness must be > 0 m");
   need(s.expected_porosity > 0.0 && s.expected_porosity < 1.0, "expected_porosity must be in (0, 1)");
   need(s.cloud_solid_fraction > 0.0 && s.cloud_solid_fraction < 0.5, "cloud_solid_fraction must be in (0, 0.5)");
@@ -66,7 +67,7 @@ DepositionReport deposit_layers(Solver& solver, const Box& box, const SizeDistri
   for (int layer = 0; layer < layers; ++layer) {
     const double surface = bed_top(p, floor);
     const double solid = (1.0 - s.expected_porosity) * area * s.layer_thickness;
-    const std::uint64_t seed = s.seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(layer + 1);
+    const std::uint64_t seed = s.seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(s.first_layer + layer + 1);
     std::vector<double> diameters = sizes.sample_volume(solid, seed);
     std::stable_sort(diameters.begin(), diameters.end(), std::greater<>());  // largest first: easiest to fit
 

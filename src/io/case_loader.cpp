@@ -308,6 +308,7 @@ void read_dense_generation(const YAML::Node& g, scene::SampleGeneration& gen, co
   gen.deposit.cloud_solid_fraction = d["cloud_solid_fraction"].as<double>();
   gen.deposit.equilibrium_tolerance = d["equilibrium_tolerance"].as<double>();
   gen.deposit.max_steps_per_layer = d["max_steps_per_layer"].as<long>();
+  gen.deposit.level = d["level"].as<bool>();
   gen.upscaling = g["upscaling"].as<double>();
   if (const YAML::Node sv = g["sieve"])
     for (std::size_t i = 0; i < sv.size(); ++i) gen.sieve.push_back({sv[i]["size"].as<double>(), sv[i]["passing"].as<double>()});
@@ -649,6 +650,10 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     if (spec.wall_index < 0) rep.fail(ft["wall"], "footing.wall", "no wall named '" + spec.wall + "'");
     if (!(c.walls[static_cast<std::size_t>(spec.wall_index)].wall.area > 0.0))
       rep.fail(ft["wall"], "footing.wall", "the footing wall '" + spec.wall + "' needs an area (its base, for the pressure)");
+    if (ft["friction_angle"]) spec.friction = std::tan(ft["friction_angle"].as<double>() * std::numbers::pi / 180.0);
+    spec.place_on_surface = ft["place_on_surface"].as<bool>();
+    if (spec.place_on_surface && !c.sample)
+      rep.fail(ft["place_on_surface"], "footing.place_on_surface", "needs a sample to place the footing on");
     c.footing = spec;
   }
   if (!c.sample && !c.mesh) rep.fail(root, "sample", "a case needs a sample, an fe mesh, or both");

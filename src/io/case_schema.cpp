@@ -139,6 +139,9 @@ std::vector<KeySpec> build_schema() {
                    "solid fraction of the released cloud"));
   s.push_back(positive("sample.generate.deposit.equilibrium_tolerance", D, "0.01", "-", "unbalanced-force ratio of a settled layer"));
   s.push_back(integer("sample.generate.deposit.max_steps_per_layer", D, "1000000", 1, 1e15, "step limit per layer"));
+  s.push_back(flag("sample.generate.deposit.level", D, "false",
+                   "level the bed at box_min.z + layers × layer_thickness: spheres reaching above it are removed (a "
+                   "surface screeded flat); a split placement levels every slab at its top"));
   // ---- walls --------------------------------------------------------------------------------
   s.push_back(section("box", O, "six fixed, inward-facing walls x_min, x_max, y_min, y_max, z_min, z_max "
                                 "(servo area: the face area)"));
@@ -211,6 +214,13 @@ std::vector<KeySpec> build_schema() {
                      "are removed; keep: nothing is done"));
   s.push_back(section("footing", O, "a rigid footing: one of the walls (give it an extent), driven by stages[].footing"));
   s.push_back(text("footing.wall", R, "", "name of the wall that is the footing (its normal points into the soil)"));
+  s.push_back(real("footing.friction_angle", O, "", "deg", 0.0, 90.0, false, true,
+                   "friction angle of the base, a wall material of its own (rough: sand cemented to it, paper §4.1); "
+                   "absent = materials.wall"));
+  s.push_back(flag("footing.place_on_surface", D, "false",
+                   "at the start of the first stage with a footing action, move the footing along its normal until it "
+                   "touches the highest sphere under its rectangle (paper §4.1: placed at the soil surface), so that "
+                   "footing_settlement counts from contact"));
   // ---- stages -------------------------------------------------------------------------------
   s.push_back(list("stages", R, "the loading stages, run in order"));
   s.push_back(text("stages[].name", R, "", "stage name (output and log)"));

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "fedem/core/error.hpp"
 #include "fedem/de/deposition.hpp"
 #include "fedem/de/packing.hpp"
 #include "fedem/de/paper_materials.hpp"
+#include "fedem/de/sample_metrics.hpp"
 #include "fedem/de/solver.hpp"
 
 namespace fedem::scene {
@@ -101,6 +103,7 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
     ds.seed = static_cast<std::uint64_t>(g.seed);
     ds.equilibrium_tolerance = d.equilibrium_tolerance;
     ds.max_steps_per_layer = d.max_steps_per_layer;
+    ds.first_layer = d.first_layer;
     const de::DepositionReport r = de::deposit_layers(prep, box_of(g), sizes, grain, wall, d.layers, ds);
     rep.converged = r.converged;
     if (!r.layers.empty()) {
@@ -112,10 +115,33 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
     for (const de::LayerReport& l : r.layers) rep.steps += l.steps;
     if (!rep.converged) rep.message = "a deposited layer did not settle within max_steps_per_layer";
   }
+  // A levelled deposit keeps only the spheres below its level (the surface screeded flat).
+  double level = std::numeric_limits<double>::infinity();
+  if (g.method == PackingMethod::kDeposit) {
+    level = g.deposit.level_at;
+    if (g.deposit.level) level = std::min(level, g.box_min.z() + g.deposit.layers * g.deposit.layer_thickness);
+  }
   const de::ParticleSet& ps = prep.particles();
   particles.reserve(particles.size() + ps.size());
-  for (Index i = 0; i < ps.size(); ++i)
-    particles.add(ps.position[static_cast<std::size_t>(i)], ps.radius[static_cast<std::size_t>(i)], material_id, materials);
+  double top = g.box_min.z();
+  for (Index i = 0; i < ps.size(); ++i) {
+    const Vec3& x = ps.position[static_cast<std::size_t>(i)];
+    const double r = ps.radius[static_cast<std::size_t>(i)];
+    if (x.z() + r > level) {
+      ++rep.levelled;
+      continue;
+    }
+    top = std::max(top, x.z() + r);
+    particles.add(x, r, material_id, materials);
+  }
+  if (rep.levelled > 0) {
+    // Surface and bed porosity of what is kept (this slab's spheres only lie in its z range).
+    rep.surface = top;
+    const double slab_top = top - sizes.max_diameter();
+    rep.porosity = slab_top > g.box_min.z()
+                       ? de::porosity(particles, de::Box(g.box_min, Vec3(g.box_max.x(), g.box_max.y(), slab_top)))
+                       : 1.0;
+  }
   return rep;
 }
 

@@ -47,33 +47,71 @@ std::vector<std::pair<double, double>> mesh_layer_z_ranges(const CaseDescription
   return out;
 }
 
-/// The generation box cut into the slabs below, between and above the layers (slabs thinner
-/// than a largest sphere are dropped). A deposit keeps its layer thickness as near as a whole
-/// number of layers per slab allows; each slab has its own seed.
+/// The sample cut into the slabs below, between and above the layers (slabs thinner than a
+/// largest sphere are dropped). A pack fills each slab of the box, with its own seed. A deposit's
+/// sample is its nominal height (box_min.z + layers × layer_thickness; box_max.z only caps the
+/// released clouds): each slab takes the whole layers that fit it, drawn as the same layers of
+/// the undivided deposit (same thickness, same seeds), and is levelled at the grid's lower face,
+/// so that the sand under a grid is the undivided deposit's, screeded flat where the grid is laid;
+/// the next slab is rained onto the grid's upper face. The top slab is levelled only if the
+/// deposit is (deposit.level).
 std::vector<SampleGeneration> split_around_layers(const SampleGeneration& g,
                                                   const std::vector<std::pair<double, double>>& layers) {
   std::vector<SampleGeneration> parts;
+  const bool deposit = g.method == PackingMethod::kDeposit;
+  const double top = deposit ? g.box_min.z() + g.deposit.layers * g.deposit.layer_thickness : g.box_max.z();
   double bottom = g.box_min.z();
+  int layers_below = g.deposit.first_layer;
   const double d_max = 2.0 * largest_radius(g);
-  auto add = [&](double lo, double hi) {
+  auto add = [&](double lo, double hi, bool last) {
     if (hi - lo < d_max) return;
     SampleGeneration p = g;
     p.box_min.z() = lo;
-    p.box_max.z() = hi;
-    p.seed = g.seed + static_cast<long>(parts.size());
-    if (g.method == PackingMethod::kDeposit) {
+    if (deposit) {
       p.deposit.layers = std::max(1, static_cast<int>(std::lround((hi - lo) / g.deposit.layer_thickness)));
-      p.deposit.layer_thickness = (hi - lo) / p.deposit.layers;
+      p.deposit.first_layer = layers_below;
+      p.deposit.level = false;
+      p.deposit.level_at = last ? (g.deposit.level ? hi : g.deposit.level_at) : hi;
+      layers_below += p.deposit.layers;
+    } else {
+      p.box_max.z() = hi;
+      p.seed = g.seed + static_cast<long>(parts.size());
     }
     parts.push_back(p);
   };
   for (const auto& [lo, hi] : layers) {
-    if (hi <= g.box_min.z() || lo >= g.box_max.z()) continue;
-    add(bottom, std::max(bottom, lo));
+    if (hi <= g.box_min.z() || lo >= top) continue;
+    add(bottom, std::max(bottom, lo), false);
     bottom = std::max(bottom, hi);
   }
-  add(bottom, g.box_max.z());
+  add(bottom, top, true);
   return parts;
+}
+
+/// Height [m] of the sand a generation part fills (its volume's weight in the total porosity).
+double filled_height(const SampleGeneration& g) {
+  if (g.method != PackingMethod::kDeposit) return g.box_max.z() - g.box_min.z();
+  return std::min(g.deposit.level_at, g.box_min.z() + g.deposit.layers * g.deposit.layer_thickness) - g.box_min.z();
+}
+
+/// Move a footing wall along its normal until it touches the nearest sphere under it (§4.1: the
+/// footing placed at the soil surface). Moved by t, the wall touches a sphere of radius r whose
+/// centre lies at height h = (x − point)·n and at in-plane distance e outside the rectangle when
+/// e² + (h − t)² ≤ r²: the wall goes to the smallest h − √(r² − e²).
+void place_on_surface(de::Wall& w, const de::ParticleSet& p, const std::string& source) {
+  const Vec3 v = w.normal.cross(w.axis);
+  double t = std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < p.size(); ++i) {
+    const Vec3 d = p.position[static_cast<std::size_t>(i)] - w.point;
+    const double r = p.radius[static_cast<std::size_t>(i)];
+    const double eu = std::max(0.0, std::abs(d.dot(w.axis)) - w.half_u);
+    const double ev = std::max(0.0, std::abs(d.dot(v)) - w.half_v);
+    const double e2 = eu * eu + ev * ev;
+    if (e2 >= r * r) continue;
+    t = std::min(t, d.dot(w.normal) - std::sqrt(r * r - e2));
+  }
+  if (!std::isfinite(t)) throw InputError(source + ": footing.place_on_surface: no sphere lies under the footing wall");
+  w.point += t * w.normal;
 }
 
 }  // namespace
@@ -81,11 +119,16 @@ std::vector<SampleGeneration> split_around_layers(const SampleGeneration& g,
 Scene::Scene(const CaseDescription& c) : c_(&c) {
   if (c.sample) build_de();
   if (c.mesh) build_fe();
+  // Coupled: the spheres that sit where the structure is are removed (not those of a split
+  // deposit, levelled below each grid and rained onto its upper face: they touch a face at most
+  // by a contact's overlap, which is a contact), then the coupled solver initialises the DE
+  // solver, builds the facets and chooses both steps.
+  const CouplingSpec::Placement placement = c.coupling ? c.coupling->sample_placement : CouplingSpec::Placement::kKeep;
+  const bool split_deposit = placement == CouplingSpec::Placement::kSplit && preparation_.has_value() &&
+                             preparation_->method == PackingMethod::kDeposit;
+  if (de_ && fe_ && placement != CouplingSpec::Placement::kKeep && !split_deposit)
+    cleared_ = remove_spheres_overlapping(c.mesh->mesh, de_->materials(), de_->particles());
   if (de_ && fe_) {
-    // Coupled: the spheres that sit where the structure is are removed, then the coupled
-    // solver initialises the DE solver, builds the facets and chooses both steps.
-    if (c.coupling->sample_placement != CouplingSpec::Placement::kKeep)
-      cleared_ = remove_spheres_overlapping(c.mesh->mesh, de_->materials(), de_->particles());
     const de::Material& m = *c.materials.interface;
     coupling::InterfaceMaterial iface{.young_modulus = m.young_modulus,
                                       .stiffness_ratio = m.stiffness_ratio,
@@ -122,9 +165,16 @@ void Scene::build_de() {
   de_ = std::make_unique<de::Solver>(s);
   const int particle = de_->materials().add(*c.materials.particle);
   const int wall = c.materials.wall ? de_->materials().add(*c.materials.wall) : -1;
-  for (const WallSpec& w : c.walls) {
-    de::Wall copy = w.wall;
-    copy.material = wall;
+  int footing_base = wall;
+  if (c.footing && c.footing->friction) {
+    de::Material base = *c.materials.wall;
+    base.name = "footing base";
+    base.friction = *c.footing->friction;
+    footing_base = de_->materials().add(base);
+  }
+  for (std::size_t k = 0; k < c.walls.size(); ++k) {
+    de::Wall copy = c.walls[k].wall;
+    copy.material = c.footing && static_cast<int>(k) == c.footing->wall_index ? footing_base : wall;
     de_->add_wall(copy);
   }
   const SampleSpec& sample = *c.sample;
@@ -138,12 +188,13 @@ void Scene::build_de() {
     for (const SampleGeneration& g : parts) {
       const SamplePreparationReport r =
           prepare_dense_sample(g, *c.materials.particle, c.run, particle, de_->materials(), de_->particles());
-      const double v = (g.box_max - g.box_min).prod();
+      const double v = (g.box_max.x() - g.box_min.x()) * (g.box_max.y() - g.box_min.y()) * filled_height(g);
       total.method = r.method;
       total.porosity += v * r.porosity;
       total.surface = std::max(total.surface, r.surface);
       total.unbalanced_force_ratio = std::max(total.unbalanced_force_ratio, r.unbalanced_force_ratio);
       total.steps += r.steps;
+      total.levelled += r.levelled;
       if (!r.converged) {
         total.converged = false;
         total.message = r.message;
@@ -280,6 +331,9 @@ void Scene::start_stage(const StageSpec& stage) {
     }
     if (stage.footing) {
       de::Wall& w = de_->walls()[static_cast<std::size_t>(c_->footing->wall_index)];
+      const auto first = std::find_if(c_->stages.begin(), c_->stages.end(), [](const StageSpec& s) { return s.footing.has_value(); });
+      if (c_->footing->place_on_surface && index == static_cast<int>(first - c_->stages.begin()))
+        place_on_surface(w, de_->particles(), c_->source);  // the footing's first stage starts in contact
       const FootingAction& f = *stage.footing;
       footing_moving_ = false;
       if (f.pressure) {

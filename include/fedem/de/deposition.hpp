@@ -28,6 +28,7 @@ struct DepositionSettings {
   double release_gap = 0.0;            ///< cloud bottom above the bed surface [m]; 0 = d_max
   int placement_attempts = 2000;       ///< random tries per sphere
   std::uint64_t seed = 1;              ///< sizes and placement; layer k uses a seed derived from it
+  int first_layer = 0;                 ///< layer k draws as layer first_layer + k of a longer deposit
   double equilibrium_tolerance = 0.01; ///< unbalanced-force ratio of a settled layer
   int check_interval = 100;            ///< steps between convergence checks
   long max_steps_per_layer = 1'000'000;

@@ -73,6 +73,13 @@ struct DepositGeneration {
   double cloud_solid_fraction = 0.25;  ///< of the released cloud [-]
   double equilibrium_tolerance = 0.01;
   long max_steps_per_layer = 1'000'000;
+  /// Level the bed at the nominal top (box_min.z + layers × layer_thickness): the spheres
+  /// reaching above it are removed, as a surface screeded flat.
+  bool level = false;
+  /// Set by a split placement (not a case key): the slab's first layer is layer `first_layer`
+  /// of the whole deposit (its seeds), and the slab is levelled at `level_at` [m] if finite.
+  int first_layer = 0;
+  double level_at = std::numeric_limits<double>::infinity();
 };
 
 /// A generated sample (`sample.generate:`).
@@ -147,6 +154,14 @@ struct CouplingSpec {
 struct FootingSpec {
   std::string wall;
   int wall_index = -1;  ///< resolved at load
+  /// tan φ of the base (a wall material of its own, e.g. rough: sand cemented to it, §4.1);
+  /// absent = materials.wall.
+  std::optional<double> friction;
+  /// Move the wall along its normal, at the start of the first stage with a footing action,
+  /// until it touches the highest sphere under it
+  /// (§4.1: the footing "initially placed at the surface of the soil layer"), so that its
+  /// settlement is counted from first contact.
+  bool place_on_surface = false;
 };
 
 /// A wall's control for one stage (`stages[].walls[]`).

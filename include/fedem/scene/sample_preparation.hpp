@@ -22,6 +22,7 @@ struct SamplePreparationReport {
   double surface = 0.0;        ///< deposit: bed surface, highest sphere top [m]
   double unbalanced_force_ratio = 0.0;
   long steps = 0;              ///< DE steps of the preparation
+  long levelled = 0;           ///< deposit: spheres removed above the level (deposit.level, split slabs)
   bool converged = true;       ///< pack: target reached and relaxed; deposit: every layer settled
   std::string message;         ///< why not converged ("" if it did)
 };

@@ -1,0 +1,129 @@
+// The strip footing's set-up (paper §4.1), through the library API: load_case_text → Scene.
+//  - Split placement of a deposited sample around a grid layer: the sand under the grid is the
+//    undivided deposit's first layers (the same spheres, bit for bit) levelled at the grid's
+//    lower face, the sand above lies on the grid's upper face, nothing reaches into the grid's
+//    thickness, and the top is levelled at the deposit's nominal height.
+//  - A footing placed on the surface touches the nearest sphere under it and overlaps none
+//    (checked with the wall's own nearest-point geometry); its base has its own friction.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "fedem/io/case_loader.hpp"
+#include "fedem/scene/scene.hpp"
+
+using fedem::Index;
+using fedem::Vec3;
+
+namespace {
+
+// Spheres of mean diameter 6 mm rained in 12 mm layers into a 50 × 50 mm plan; 3 layers, levelled
+// at 36 mm. A grid (0.76 mm thick, mid-plane z = 24 mm) cuts it into 2 layers below, 1 above.
+const std::string kMaterials = R"(
+materials:
+  particle: {young_modulus: 1.0e7, stiffness_ratio: 0.25, friction_angle: 30, density: 2650}
+  wall: {young_modulus: 1.0e7, stiffness_ratio: 0.25}
+  interface: {young_modulus: 1.0e7, stiffness_ratio: 0.25, friction_angle: 20}
+  structure: {young_modulus: 1.4e9}
+)";
+std::string sample(int layers) {
+  return R"(
+sample:
+  source: generate
+  generate:
+    method: deposit
+    box_min: [0, 0, 0]
+    box_max: [0.05, 0.05, 0.1]
+    distribution: normal
+    mean_radius: 3.0e-3
+    radius_spread: 0.4e-3
+    seed: 11
+    deposit: {layers: )" +
+         std::to_string(layers) + R"(, layer_thickness: 0.012, cloud_solid_fraction: 0.4, level: true}
+walls:
+  - {name: floor, point: [0, 0, 0], normal: [0, 0, 1]}
+  - {name: footing, point: [0.025, 0.025, 0.06], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.01, area: 1.0e-3}
+footing: {wall: footing, friction_angle: 20, place_on_surface: true}
+stages:
+  - {name: settle, limits: {max_steps: 1}}
+  - {name: load, footing: {pressure: 1.0e3}, limits: {max_steps: 1}}
+)";
+}
+const std::string kGrid = R"(
+fe:
+  mesh: geogrid
+  geogrid: {length: 0.05, width: 0.05, longitudinal_count: 2, transverse_count: 2, elements_along: 2,
+            longitudinal_width: 4.0e-3, transverse_width: 4.0e-3, origin: [0, 0, 0.024]}
+coupling: {n_substeps: 4, sample_placement: split}
+)";
+constexpr double kGridLo = 0.024 - 0.38e-3, kGridHi = 0.024 + 0.38e-3;
+
+TEST(FootingSample, SplitDepositKeepsTheUndividedDepositUnderTheGridLevelledAtItsFace) {
+  const auto coupled_case = fedem::io::load_case_text(kMaterials + sample(3) + kGrid, "split.yaml");
+  fedem::scene::Scene coupled(coupled_case);
+  ASSERT_TRUE(coupled.sample_preparation().has_value());
+  EXPECT_TRUE(coupled.sample_preparation()->converged) << coupled.sample_preparation()->message;
+  EXPECT_GT(coupled.sample_preparation()->levelled, 0);
+  EXPECT_EQ(coupled.cleared_spheres(), 0);  // nothing was left inside the grid to clear
+  const auto& p = coupled.de().particles();
+  Index below = 0, above = 0;
+  for (Index i = 0; i < p.size(); ++i) {
+    const double z = p.position[static_cast<std::size_t>(i)].z(), r = p.radius[static_cast<std::size_t>(i)];
+    EXPECT_LE(z + r, 0.036) << "sphere " << i << " above the levelled top";
+    if (z < 0.024) {
+      EXPECT_LE(z + r, kGridLo) << "sphere " << i << " reaches into the grid from below";
+      ++below;
+    } else {
+      // Rained onto the grid's face (a smooth wall in the preparation): at most a contact overlap.
+      EXPECT_GE(z - r, kGridHi - 0.02 * r) << "sphere " << i << " reaches into the grid from above";
+      ++above;
+    }
+  }
+  EXPECT_GT(below, 0);
+  EXPECT_GT(above, 0);
+
+  // The undivided deposit of the same 2 first layers, without a grid: the spheres it has below
+  // the grid's lower face are those of the split sample, in the same order, bit for bit.
+  const auto alone_case = fedem::io::load_case_text(kMaterials.substr(0, kMaterials.find("  interface")) + sample(2),
+                                                    "alone.yaml");
+  fedem::scene::Scene alone(alone_case);
+  const auto& q = alone.de().particles();
+  Index kept = 0;
+  for (Index i = 0; i < q.size(); ++i) {
+    const Vec3& x = q.position[static_cast<std::size_t>(i)];
+    if (x.z() + q.radius[static_cast<std::size_t>(i)] > kGridLo) continue;
+    ASSERT_LT(kept, p.size());
+    EXPECT_EQ(x, p.position[static_cast<std::size_t>(kept)]) << "sphere " << i;
+    EXPECT_EQ(q.radius[static_cast<std::size_t>(i)], p.radius[static_cast<std::size_t>(kept)]);
+    ++kept;
+  }
+  EXPECT_EQ(kept, below);
+}
+
+TEST(FootingSample, FootingPlacedOnTheSurfaceTouchesTheNearestSphereAndHasItsOwnFriction) {
+  const auto c = fedem::io::load_case_text(kMaterials.substr(0, kMaterials.find("  interface")) + sample(2), "footing.yaml");
+  fedem::scene::Scene s(c);
+  const int k = c.footing->wall_index;
+  const double z0 = s.de().walls()[static_cast<std::size_t>(k)].point.z();
+  s.start_stage(c.stages[0]);  // no footing action: the footing stays where the case put it
+  EXPECT_EQ(s.de().walls()[static_cast<std::size_t>(k)].point.z(), z0);
+  s.start_stage(c.stages[1]);
+  const fedem::de::Wall& w = s.de().walls()[static_cast<std::size_t>(k)];
+  EXPECT_LT(w.point.z(), z0);
+  // Gap of every sphere to the footing's rectangle (face or rim), by the wall's own geometry.
+  const auto& p = s.de().particles();
+  double gap = 1e300;
+  for (Index i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[static_cast<std::size_t>(i)];
+    if (w.distance(x) <= 0.0) continue;  // behind the plane: a finite wall does not touch it
+    gap = std::min(gap, w.from_nearest_point(x).norm() - p.radius[static_cast<std::size_t>(i)]);
+  }
+  EXPECT_NEAR(gap, 0.0, 1e-12);
+  EXPECT_EQ(s.de().materials()[w.material].friction, std::tan(20.0 * std::numbers::pi / 180.0));
+  EXPECT_EQ(s.de().materials()[s.de().walls()[0].material].friction, 0.0);  // the floor keeps materials.wall
+}
+
+}  // namespace
