@@ -1,0 +1,113 @@
+# CI variant of cases/footing_N2.yaml (regression tests): strip footing on sand with two geogrid
+# layers 25 mm (0.33 B) and 50 mm (0.66 B) below the base. Same materials (Table 2) and protocol as the full case, on a
+# smaller domain at a coarser resolution:
+#   - spheres of mean diameter 15.3 mm (30 × D50; the full case: 10.2 mm, 20 ×), standard
+#     deviation 3.0 mm (the paper's 2.0 mm scaled in proportion);
+#   - a 0.3 m long box (4 B; the full case 1.1 m), 0.15 m deep (6 layers of 25 mm, 2 B), and a
+#     slice 54.5 mm thick in y (2 of the grid's 11 longitudinal members; the full case: 3);
+#   - each grid cut to its 7 middle transverse members (253 mm, centred under the footing);
+#   - three pressure increments, 15, 30 and 45 kPa, each held 0.6 s (see "Increments" below).
+# The sand is prepared exactly as in cases/ci/footing_N0.yaml and cases/ci/footing_N1.yaml (the
+# same deposit parameters and seed; see "Sand" below): the three CI cases differ only by the
+# number of geogrid layers.
+#
+# Sand (coupling.sample_placement split): 6 layers of 25 mm rained under gravity; the 4 layers
+# below the lower grid are drawn exactly as the same layers of the undivided deposit (same seeds),
+# levelled at the grid's lower face (spheres above it removed, a surface screeded flat where the
+# grid is laid); the layer between the grids is rained onto the lower grid and levelled at the
+# upper grid's lower face; the top layer is rained onto the upper grid and levelled at 0.15 m.
+#
+# Plane strain: the footing is a strip across the whole box width in the experiment (300 mm
+# footing in a 300 mm container with polished walls), so the smooth side walls y = 0 and y = W are
+# planes of symmetry; the grid is periodic across y with a 27.3 mm pitch (members at the pitch
+# centres), so a slice of whole pitches between smooth walls is the same problem. What the thin
+# slice changes: a slice 3.6 mean diameters thick has wall-ordered packing across its whole
+# thickness, and the settlement is that of a slice, not of the 300 mm strip.
+#
+# Parameters the paper does not give, chosen here (as in the full case, reasons there):
+# η_r = 0.1, rough base (footing.friction_angle = the sand's, 34.2°), footing servo gain 0.3 and
+# speed cap 0.05 m/s, settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice
+# needs a denser cloud to fit under the cap).
+#
+# Measured run time: see the end of this file.
+run:
+  local_damping: 0.2             # Table 2
+materials:
+  particle:                      # Table 2: ρ 2650, E 38 MPa, K_T/K_N 0.25, tan φ 0.68, β_r 0.01
+    young_modulus: 3.8e7
+    stiffness_ratio: 0.25
+    friction_angle: 34.216       # atan(0.68)
+    rolling_stiffness: 0.01
+    rolling_limit: 0.1           # η_r: not in the paper
+    density: 2650
+  wall:                          # the polished container walls (§4.1): smooth
+    young_modulus: 3.8e7
+    stiffness_ratio: 0.25
+    friction_angle: 0
+  interface:                     # Table 2, interface elements
+    young_modulus: 3.8e7
+    stiffness_ratio: 0.25
+    friction_angle: 22.78        # atan(0.42)
+  structure:                     # Table 2, finite elements (SS-0)
+    young_modulus: 1.4e9
+    poisson_ratio: 0.3
+sample:
+  source: generate
+  generate:
+    method: deposit
+    box_min: [0, 0, 0]
+    box_max: [0.3, 0.054545, 0.32]  # z: cap of the released clouds
+    distribution: normal
+    mean_radius: 7.65e-3
+    radius_spread: 1.5e-3
+    seed: 6
+    deposit: {layers: 6, layer_thickness: 0.025, cloud_solid_fraction: 0.4, level: true}
+walls:
+  - {name: floor, point: [0.15, 0.027273, 0], normal: [0, 0, 1]}
+  - {name: x_min, point: [0, 0.027273, 0.1], normal: [1, 0, 0]}
+  - {name: x_max, point: [0.3, 0.027273, 0.1], normal: [-1, 0, 0]}
+  - {name: y_min, point: [0.15, 0, 0.1], normal: [0, 1, 0]}
+  - {name: y_max, point: [0.15, 0.054545, 0.1], normal: [0, -1, 0]}
+  # B = 76 mm across x, the whole slice along y; area B × W for the pressure.
+  - {name: footing, point: [0.15, 0.027273, 0.17], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038,
+     area: 4.14545e-3}
+footing: {wall: footing, friction_angle: 34.216, place_on_surface: true}
+fe:
+  mesh: geogrid
+  geogrid:                       # SS-0 (docs/geogrid.md): 2 of 11 members across, 7 of 21 along
+    length: 0.253333             # 7 × 36.19 mm
+    width: 0.054545              # 2 × 27.27 mm
+    longitudinal_count: 2
+    transverse_count: 7
+    longitudinal_width: 4.38e-3
+    transverse_width: 4.38e-3
+    origin: [0.023333, 0, 0.125]   # centred under the footing; mid-plane 25 mm below the top
+    layers:
+      - {offset: [0, 0, 0]}        # layer0 (upper): 0.33 B below the base
+      - {offset: [0, 0, -0.025]}   # layer1 (lower): 0.66 B below the base
+coupling:
+  n_substeps: 10
+  sample_placement: split
+stages:
+  - name: settle                 # the transferred sand and the grid under gravity, footing clear
+    duration: 0.3
+    limits: {max_steps: 1000000}
+  - name: q 15 kPa
+    footing: {pressure: 15.0e3}
+    duration: 0.6                # held 0.6 s (about 41,000 steps): see "Increments" above
+    limits: {max_steps: 1000000}
+  - name: q 30 kPa
+    footing: {pressure: 30.0e3}
+    duration: 0.6                # held 0.6 s (about 41,000 steps): see "Increments" above
+    limits: {max_steps: 1000000}
+  - name: q 45 kPa
+    footing: {pressure: 45.0e3}
+    duration: 0.6                # held 0.6 s (about 41,000 steps): see "Increments" above
+    limits: {max_steps: 1000000}
+outputs:
+  every_steps: 2000
+  snapshots: false
+  series: [time, stage, steps, unbalanced_force, fe_residual, footing_pressure, footing_settlement,
+           layer0_max_deflection, layer0_max_tension, layer1_max_deflection, layer1_max_tension]
+  stress_cells:                  # Fig. 14: under the footing centre, 15 mm cells to 0.12 m depth
+    - {name: centre_column, point: [0.15, 0.027273, 0.15], direction: [0, 0, -1], size: 0.015, width: 0.05, count: 8}

@@ -1,0 +1,147 @@
+# Strip footing on unreinforced sand (N = 0), paper §4 (Das et al. 1994): rigid rough footing
+# B = 76 mm on the sand surface; pressure applied in 25 kPa increments, each held until
+# convergence (§4.1). Materials of Table 2 (particles only: no grid, a DE-only case). Run:
+# fedem-run cases/footing_N0.yaml. Fig. 11 (footing_pressure against footing_settlement at the
+# stage ends), Fig. 14 (/profiles/centre_column: σ_zz in cells under the footing centre).
+#
+# Domain: the paper's container length (1.1 m) and height (0.9 m of sand, 36 layers of 25 mm),
+# reduced across y to a plane-strain slice 81.8 mm thick (3 of the grid's 11 longitudinal members).
+# Why: the footing is a strip across the whole 0.3 m container (a 300 mm footing between polished
+# walls), so the problem is plane strain and the smooth side walls are planes of symmetry; the
+# grid is periodic across y (pitch 27.3 mm, members at the pitch centres), so a slice of whole
+# pitches between smooth walls is the same problem. What the slice changes: at 8 mean diameters
+# the wall-ordered layers at y = 0 and y = W are a larger share of the sand than in the 0.3 m
+# container. Full width (11 members, ~330,000 spheres): set the y extents to 0.3.
+#
+# Resolution: the paper's, mean diameter 10.2 mm (20 × D50 0.51 mm), standard deviation 2.0 mm,
+# truncated at ±2σ. Grid: the paper's SS-0 sheet (760 mm, 21 transverse members) cut to the slice
+# (3 longitudinal members), meshed as in cases/tensile_SS0.yaml (rib width 4.38 mm calibrated to
+# 182 kN/m at 2 %), centred under the footing.
+#
+# Sand: rained in 25 mm layers under gravity (§4.1, sample.generate.method deposit); the surface
+# is levelled at 0.9 m (spheres reaching above it removed, as screeded). With a grid
+# (coupling.sample_placement split) the layers below a grid are the same layers (same seeds) of
+# the undivided deposit, levelled at the grid's lower face where the grid is laid; the layers
+# above are rained onto the grid. The N = 0, 1, 2 cases use the same deposit parameters and seed,
+# so they differ only by the grids (and the layers rained onto them).
+#
+# Parameters the paper does not give, chosen here:
+#   η_r = 0.1              rolling friction coefficient (the project's value for both sands,
+#                          fedem/de/paper_materials.hpp); Table 2 gives β_r = 0.01 only.
+#   rough base             footing.friction_angle 34.216° = the sand's (tan φ 0.68): the base had
+#                          sand cemented to it (§4.1); a contact takes the smaller friction, so
+#                          the base is as rough as sand on sand.
+#   smooth walls           friction 0 on the container walls (polished, §4.1).
+#   placed on the surface  footing.place_on_surface: the footing is lowered onto the highest
+#                          sphere under it when the first pressure stage starts (§4.1: "placed at
+#                          the surface"), so footing_settlement counts from contact.
+#   settle stage           the sand transferred from the preparation (fresh contacts) and the
+#                          grids come to rest under gravity before the footing is loaded.
+#   increments            25 kPa to 300 kPa (the paper says "small increments"; Fig. 12 is at
+#                          125 kPa; the range of Fig. 11 is not given in the text). Each is held
+#                          0.6 s of simulated time (stages[].duration), not to a convergence test:
+#                          in the CI runs the DE unbalanced-force ratio falls below 0.01 while the
+#                          footing still creeps, and the free grid's FE residual ratio stays at
+#                          0.03-0.3 even at rest (its loads are sphere contacts only), so neither
+#                          measure says when an increment has come to rest. 0.6 s is where the
+#                          CI runs' settlement has stopped (< 0.1 % change over the last 0.1 s)
+#                          below failure. A stage past failure plunges at the servo's speed cap.
+#   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
+#                          control (§4.1 "stress control mechanism").
+#   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
+#   FE substeps n = 10     with relaxation masses, as the pullout cases.
+#
+# Run time: not run end to end. Estimated from the CI variant (cases/ci/footing_N0.yaml, see its
+# measured figures): ESTIMATE
+run:
+  local_damping: 0.2             # Table 2
+materials:
+  particle:                      # Table 2: ρ 2650, E 38 MPa, K_T/K_N 0.25, tan φ 0.68, β_r 0.01
+    young_modulus: 3.8e7
+    stiffness_ratio: 0.25
+    friction_angle: 34.216       # atan(0.68)
+    rolling_stiffness: 0.01
+    rolling_limit: 0.1           # η_r: not in the paper
+    density: 2650
+  wall:                          # the polished container walls (§4.1): smooth
+    young_modulus: 3.8e7
+    stiffness_ratio: 0.25
+    friction_angle: 0
+sample:
+  source: generate
+  generate:
+    method: deposit
+    box_min: [0, 0, 0]
+    box_max: [1.1, 0.081818, 1.0]   # z: cap of the released clouds
+    distribution: normal
+    mean_radius: 5.1e-3            # diameters 10.2 mm (20 × D50), std 2.0 mm
+    radius_spread: 1.0e-3
+    seed: 6
+    deposit: {layers: 36, layer_thickness: 0.025, cloud_solid_fraction: 0.4, level: true}
+walls:
+  - {name: floor, point: [0.55, 0.040909, 0], normal: [0, 0, 1]}
+  - {name: x_min, point: [0, 0.040909, 0.45], normal: [1, 0, 0]}
+  - {name: x_max, point: [1.1, 0.040909, 0.45], normal: [-1, 0, 0]}
+  - {name: y_min, point: [0.55, 0, 0.45], normal: [0, 1, 0]}
+  - {name: y_max, point: [0.55, 0.081818, 0.45], normal: [0, -1, 0]}
+  # B = 76 mm across x, the whole slice along y; area B × W for the pressure.
+  - {name: footing, point: [0.55, 0.040909, 0.92], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038,
+     area: 6.21818e-3}
+footing: {wall: footing, friction_angle: 34.216, place_on_surface: true}
+stages:
+  - name: settle                 # the transferred sand under gravity, footing clear
+    duration: 0.3
+    limits: {max_steps: 10000000}
+  - name: q 25 kPa
+    footing: {pressure: 25.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 50 kPa
+    footing: {pressure: 50.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 75 kPa
+    footing: {pressure: 75.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 100 kPa
+    footing: {pressure: 100.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 125 kPa
+    footing: {pressure: 125.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 150 kPa
+    footing: {pressure: 150.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 175 kPa
+    footing: {pressure: 175.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 200 kPa
+    footing: {pressure: 200.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 225 kPa
+    footing: {pressure: 225.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 250 kPa
+    footing: {pressure: 250.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 275 kPa
+    footing: {pressure: 275.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+  - name: q 300 kPa
+    footing: {pressure: 300.0e3}
+    duration: 0.6                # held 0.6 s (see "increments" above)
+    limits: {max_steps: 10000000}
+outputs:
+  every_steps: 5000
+  series: [time, stage, steps, unbalanced_force, footing_pressure, footing_settlement]
+  stress_cells:                  # Fig. 14: under the footing centre, 19 mm (B/4) cells to 0.3 m (4 B)
+    - {name: centre_column, point: [0.55, 0.040909, 0.9], direction: [0, 0, -1], size: 0.019, width: 0.076, count: 16}
