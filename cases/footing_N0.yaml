@@ -1,29 +1,26 @@
 # Strip footing on unreinforced sand (N = 0), paper §4 (Das et al. 1994): rigid rough footing
-# B = 76 mm on the sand surface; pressure applied in 25 kPa increments, each held until
-# convergence (§4.1). Materials of Table 2 (particles only: no grid, a DE-only case). Run:
-# fedem-run cases/footing_N0.yaml. Fig. 11 (footing_pressure against footing_settlement at the
-# stage ends), Fig. 14 (/profiles/centre_column: σ_zz in cells under the footing centre).
+# B = 76 mm on the sand surface; pressure applied in 25 kPa increments (§4.1 holds each until
+# convergence; here each is held 0.6 s, see "increments" below). Materials of Table 2
+# (particles only: no grid, a DE-only case). Run: fedem-run cases/footing_N0.yaml. Fig. 11
+# (footing_pressure against footing_settlement at the stage ends), Fig. 14
+# (/profiles/centre_column: σ_zz in cells under the footing centre).
 #
 # Domain: the paper's container length (1.1 m) and height (0.9 m of sand, 36 layers of 25 mm),
 # reduced across y to a plane-strain slice 81.8 mm thick (3 of the grid's 11 longitudinal members).
 # Why: the footing is a strip across the whole 0.3 m container (a 300 mm footing between polished
 # walls), so the problem is plane strain and the smooth side walls are planes of symmetry; the
-# grid is periodic across y (pitch 27.3 mm, members at the pitch centres), so a slice of whole
-# pitches between smooth walls is the same problem. What the slice changes: at 8 mean diameters
+# N = 1, 2 cases' grid is periodic across y (pitch 27.3 mm, members at the pitch centres), so a
+# slice of whole pitches between smooth walls is the same problem. What the slice changes: at 8 mean diameters
 # the wall-ordered layers at y = 0 and y = W are a larger share of the sand than in the 0.3 m
-# container. Full width (11 members, ~330,000 spheres): set the y extents to 0.3.
+# container. Full width (11 members, about 295,000 spheres): set the y extents to 0.3.
 #
 # Resolution: the paper's, mean diameter 10.2 mm (20 × D50 0.51 mm), standard deviation 2.0 mm,
-# truncated at ±2σ. Grid: the paper's SS-0 sheet (760 mm, 21 transverse members) cut to the slice
-# (3 longitudinal members), meshed as in cases/tensile_SS0.yaml (rib width 4.38 mm calibrated to
-# 182 kN/m at 2 %), centred under the footing.
+# truncated at ±2σ.
 #
 # Sand: rained in 25 mm layers under gravity (§4.1, sample.generate.method deposit); the surface
-# is levelled at 0.9 m (spheres reaching above it removed, as screeded). With a grid
-# (coupling.sample_placement split) the layers below a grid are the same layers (same seeds) of
-# the undivided deposit, levelled at the grid's lower face where the grid is laid; the layers
-# above are rained onto the grid. The N = 0, 1, 2 cases use the same deposit parameters and seed,
-# so they differ only by the grids (and the layers rained onto them).
+# is levelled at 0.9 m (spheres reaching above it removed, as screeded). The N = 0, 1, 2 cases
+# use the same deposit parameters and seed: the N = 1, 2 cases keep this deposit's layers below
+# their grids (coupling.sample_placement split) and rain the layers above onto the grids.
 #
 # Parameters the paper does not give, chosen here:
 #   η_r = 0.1              rolling friction coefficient (the project's value for both sands,
@@ -43,16 +40,24 @@
 #                          in the CI runs the DE unbalanced-force ratio falls below 0.01 while the
 #                          footing still creeps, and the free grid's FE residual ratio stays at
 #                          0.03-0.3 even at rest (its loads are sphere contacts only), so neither
-#                          measure says when an increment has come to rest. 0.6 s is where the
-#                          CI runs' settlement has stopped (< 0.1 % change over the last 0.1 s)
-#                          below failure. A stage past failure plunges at the servo's speed cap.
+#                          measure says when an increment has come to rest. At 0.6 s the CI
+#                          N = 0 run is at rest (settlement change < 0.01 % over the last 0.15 s
+#                          at 45 kPa) but the reinforced runs still creep (N = 1: 5 %, N = 2: 1 %
+#                          over the last 0.15 s): a stage-end settlement is the one after 0.6 s,
+#                          not a state of rest. A stage past failure plunges at the speed cap.
 #   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
 #                          control (§4.1 "stress control mechanism").
 #   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
-#   FE substeps n = 10     with relaxation masses, as the pullout cases.
 #
-# Run time: not run end to end. Estimated from the CI variant (cases/ci/footing_N0.yaml, see its
-# measured figures): ESTIMATE
+# Run time: not run end to end; estimated about 5 hours on one thread of this
+# 2-core machine (unloaded), from the CI variant's measured cost: cases/ci/footing_N0.yaml took
+# 20.7 s CPU for about 1.4e8 sphere-steps (153,027 preparation steps over a bed growing to 620
+# spheres, 138,429 loading steps of 588), 0.15 µs per sphere-step. This case: 80,300 spheres
+# (fedem-run --check), Δt about 9.7e-6 s (the CI step 1.45e-5 s scaled with the radius), so the
+# preparation (36 layers of about 38,000 steps each over a growing bed: 5.7e10 sphere-steps)
+# about 2.4 h and the 7.5 s of stages (773,000 steps: 6.2e10) about 2.6 h. A linear
+# extrapolation: not measured at this size (larger neighbour lists and caches may cost more);
+# 2 threads halve it at best.
 run:
   local_damping: 0.2             # Table 2
 materials:

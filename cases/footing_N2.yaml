@@ -1,9 +1,10 @@
 # Strip footing on sand reinforced by two geogrid layers (N = 2), paper §4 (Das et al. 1994):
 # rigid rough footing B = 76 mm on the sand surface, Tensar SS-0 layers 25 mm (0.33 B) and 50 mm
-# (0.66 B) below its base; pressure applied in 25 kPa increments, each held until both domains
-# converge (§4.1). Materials of Table 2. Run: fedem-run cases/footing_N2.yaml. Fig. 11
-# (footing_pressure against footing_settlement at the stage ends), Figs. 12-13 (layer0 = upper,
-# layer1 = lower: max deflection and tension), Fig. 14 (/profiles/centre_column).
+# (0.66 B) below its base; pressure applied in 25 kPa increments (§4.1 holds each until both
+# domains converge; here each is held 0.6 s, see "increments" below). Materials of Table 2.
+# Run: fedem-run cases/footing_N2.yaml. Fig. 11 (footing_pressure against footing_settlement at
+# the stage ends), Figs. 12-13 (layer0 = upper, layer1 = lower: max deflection and tension),
+# Fig. 14 (/profiles/centre_column).
 #
 # Domain: the paper's container length (1.1 m) and height (0.9 m of sand, 36 layers of 25 mm),
 # reduced across y to a plane-strain slice 81.8 mm thick (3 of the grid's 11 longitudinal members).
@@ -12,7 +13,7 @@
 # grid is periodic across y (pitch 27.3 mm, members at the pitch centres), so a slice of whole
 # pitches between smooth walls is the same problem. What the slice changes: at 8 mean diameters
 # the wall-ordered layers at y = 0 and y = W are a larger share of the sand than in the 0.3 m
-# container. Full width (11 members, ~330,000 spheres): set the y extents to 0.3.
+# container. Full width (11 members, about 295,000 spheres): set the y extents to 0.3.
 #
 # Resolution: the paper's, mean diameter 10.2 mm (20 × D50 0.51 mm), standard deviation 2.0 mm,
 # truncated at ±2σ. Grid: the paper's SS-0 sheet (760 mm, 21 transverse members) cut to the slice
@@ -44,16 +45,24 @@
 #                          in the CI runs the DE unbalanced-force ratio falls below 0.01 while the
 #                          footing still creeps, and the free grid's FE residual ratio stays at
 #                          0.03-0.3 even at rest (its loads are sphere contacts only), so neither
-#                          measure says when an increment has come to rest. 0.6 s is where the
-#                          CI runs' settlement has stopped (< 0.1 % change over the last 0.1 s)
-#                          below failure. A stage past failure plunges at the servo's speed cap.
+#                          measure says when an increment has come to rest. At 0.6 s the CI
+#                          N = 0 run is at rest (settlement change < 0.01 % over the last 0.15 s
+#                          at 45 kPa) but the reinforced runs still creep (N = 1: 5 %, N = 2: 1 %
+#                          over the last 0.15 s): a stage-end settlement is the one after 0.6 s,
+#                          not a state of rest. A stage past failure plunges at the speed cap.
 #   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
 #                          control (§4.1 "stress control mechanism").
 #   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
 #   FE substeps n = 10     with relaxation masses, as the pullout cases.
 #
-# Run time: not run end to end. Estimated from the CI variant (cases/ci/footing_N2.yaml, see its
-# measured figures): ESTIMATE
+# Run time: not run end to end; estimated about 5.4 hours on one thread of this
+# 2-core machine (unloaded), from the CI variants' measured costs: the DE part as
+# cases/footing_N0.yaml (0.15 µs per sphere-step measured on cases/ci/footing_N0.yaml: about 5 h
+# for 80,300 spheres, 36 deposited layers and 773,000 loading steps at Δt ≈ 9.7e-6 s), and the
+# coupling's cost per element and DE step measured on the CI variants (cases/ci/footing_N2.yaml
+# 68.6 s CPU with 252 elements, cases/ci/footing_N1.yaml 49.9 s with 126, cases/ci/footing_N0.yaml
+# 20.7 s without: 1.3-1.6 µs), so 1134 elements add about 0.4 h. A linear extrapolation, not
+# measured at this size; 2 threads halve it at best.
 run:
   local_damping: 0.2             # Table 2
 materials:

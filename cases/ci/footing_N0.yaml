@@ -18,17 +18,44 @@
 #
 # Plane strain: the footing is a strip across the whole box width in the experiment (300 mm
 # footing in a 300 mm container with polished walls), so the smooth side walls y = 0 and y = W are
-# planes of symmetry, so a slice between smooth walls is the same problem (its thickness is
-# that of the N1 and N2 cases, whose grids are periodic across y with a 27.3 mm pitch). What the thin
+# planes of symmetry and a slice between them is the same problem (its thickness is that of the
+# N1 and N2 cases, whose grids are periodic across y with a 27.3 mm pitch). What the thin
 # slice changes: a slice 3.6 mean diameters thick has wall-ordered packing across its whole
 # thickness, and the settlement is that of a slice, not of the 300 mm strip.
 #
 # Parameters the paper does not give, chosen here (as in the full case, reasons there):
-# η_r = 0.1, rough base (footing.friction_angle = the sand's, 34.2°), footing servo gain 0.3 and
-# speed cap 0.05 m/s, settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice
-# needs a denser cloud to fit under the cap).
+# η_r = 0.1, rough base (footing.friction_angle = the sand's, 34.2°), footing placed on the
+# surface at the first pressure stage, footing servo gain 0.3 and speed cap 0.05 m/s, a 0.3 s
+# settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice needs a denser
+# cloud to fit under the cap).
 #
-# Measured run time: see the end of this file.
+# Increments: 15, 30 and 45 kPa, each held 0.6 s of simulated time (stages[].duration, about
+# 41,000 steps), not to a convergence test (cases/footing_N1.yaml says why). The pressures stay
+# below the unreinforced CI sample's failure: in a run at 20, 40, 60 kPa the N = 0 footing could
+# not hold 60 kPa (the servo at its speed cap, 37 mm settlement and plunging at the stage end)
+# while the N = 1 footing held it at 13.8 mm (same samples); a stage past failure ends anywhere
+# along the plunge, which makes a poor regression point.
+#
+# Measured (1 OpenMP thread, OMP_WAIT_POLICY=passive, 2-core machine at load average 12-14 from
+# other developers' work and 3 of these runs at once, so wall ≫ CPU): 588 spheres, 153,027 DE
+# steps of preparation and 138,429 of the 4 stages (each ended on its duration); CPU 20.7 s,
+# wall 165 s (the reference run: CPU 23.5 s, wall 299 s at load 12-17). Settlement 5.07, 7.35 and
+# 9.91 mm at 15, 30 and 45 kPa; at rest at each stage end (unbalanced-force ratio < 1e-5).
+# With seed 7 the sample fails at 30 kPa (21.4 mm, the servo holding only 28 kPa) and the run
+# stopped at 45 kPa on a DE instability (a contact overlap of 99.5 % of a radius): the footing is
+# one plane, and a sphere heaved over its edge can sit behind it and be met again from behind
+# when the footing rises; a footing block with side faces is the fix (not done here).
+#
+# Reference and tolerance: cases/ci/reference/footing_N0.csv is this case's own run (its header
+# says which), footing_settlement at the stage ends against the stage index (the stage, not the
+# measured pressure, is the x: a stage past failure would not hold its pressure). Tolerance
+# max_rel 0.15. Why: runs are bitwise reproducible with one build (1 and 2 threads give the same
+# bits: measured on the N = 0 case); another compiler or CPU changes round-off and a granular
+# trajectory then drifts to an equivalent but different arrangement, whose scatter is measured by
+# another sample (seed 7 instead of 6, same case): for N = 0 that other sample fails at 30 kPa, so
+# near failure no tolerance bounds the scatter; 0.15 is that of the reinforced cases (13 %). 0.15
+# lies above that scatter for the reinforced cases, so only a change larger than a change of
+# sample fails.
 run:
   local_damping: 0.2             # Table 2
 materials:
@@ -86,3 +113,6 @@ outputs:
   series: [time, stage, steps, unbalanced_force, footing_pressure, footing_settlement]
   stress_cells:                  # Fig. 14: under the footing centre, 15 mm cells to 0.12 m depth
     - {name: centre_column, point: [0.15, 0.027273, 0.15], direction: [0, 0, -1], size: 0.015, width: 0.05, count: 8}
+references:
+  - {name: ci_reference, file: reference/footing_N0.csv, x: stage, y: footing_settlement,
+     tolerance: 0.15, tolerance_measure: max_rel, model_points: stage_ends}

@@ -24,11 +24,38 @@
 # thickness, and the settlement is that of a slice, not of the 300 mm strip.
 #
 # Parameters the paper does not give, chosen here (as in the full case, reasons there):
-# η_r = 0.1, rough base (footing.friction_angle = the sand's, 34.2°), footing servo gain 0.3 and
-# speed cap 0.05 m/s, settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice
-# needs a denser cloud to fit under the cap).
+# η_r = 0.1, rough base (footing.friction_angle = the sand's, 34.2°), footing placed on the
+# surface at the first pressure stage, footing servo gain 0.3 and speed cap 0.05 m/s, a 0.3 s
+# settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice needs a denser
+# cloud to fit under the cap).
 #
-# Measured run time: see the end of this file.
+# Increments: 15, 30 and 45 kPa, each held 0.6 s of simulated time (stages[].duration, about
+# 41,000 steps), not to a convergence test (cases/footing_N1.yaml says why). The pressures stay
+# below the unreinforced CI sample's failure: in a run at 20, 40, 60 kPa the N = 0 footing could
+# not hold 60 kPa (the servo at its speed cap, 37 mm settlement and plunging at the stage end)
+# while the N = 1 footing held it at 13.8 mm (same samples); a stage past failure ends anywhere
+# along the plunge, which makes a poor regression point.
+#
+# Measured (1 OpenMP thread, OMP_WAIT_POLICY=passive, 2-core machine at load average 12-14 from
+# other developers' work and 3 of these runs at once, so wall ≫ CPU): 545 spheres (N = 0: 588;
+# the split placement's levelling and the layer rained onto the grid leave 7 % fewer), 126
+# elements, 150,679 DE steps of preparation and 145,640 (14,564 FE steps) of the 4 stages (each
+# ended on its duration); CPU 49.9 s, wall 289 s (the reference run: CPU 45.5 s, wall 476 s at
+# load 12-17). Settlement 6.70, 9.08 and 12.63 mm at 15, 30 and 45 kPa (still creeping at
+# 45 kPa: 5 % over the last 0.15 s); grid max deflection 5.44, 7.95, 11.78 mm, max σ_xx 1.81,
+# 2.78, 3.47 MPa. The paper's "N = 1 settles less than N = 0" does not hold here (N = 0: 5.07,
+# 7.35, 9.91 mm), nor with seed 7 at 15 kPa (N = 1 6.11 mm, N = 0 6.43 mm); it holds with seed 7
+# only where that N = 0 sample fails (30, 45 kPa: N = 1 10.68, 13.14 mm).
+#
+# Reference and tolerance: cases/ci/reference/footing_N1.csv is this case's own run (its header
+# says which), footing_settlement at the stage ends against the stage index (the stage, not the
+# measured pressure, is the x: a stage past failure would not hold its pressure). Tolerance
+# max_rel 0.15. Why: runs are bitwise reproducible with one build (1 and 2 threads give the same
+# bits: measured on the N = 0 case); another compiler or CPU changes round-off and a granular
+# trajectory then drifts to an equivalent but different arrangement, whose scatter is measured by
+# another sample (seed 7 instead of 6, same case): largest stage-end difference 1.6 mm at 30 kPa,
+# 12.7 % of the largest settlement. 0.15 lies above that scatter for the reinforced cases, so only
+# a change larger than a change of sample fails.
 run:
   local_damping: 0.2             # Table 2
 materials:
@@ -109,3 +136,6 @@ outputs:
            layer0_max_deflection, layer0_max_tension]
   stress_cells:                  # Fig. 14: under the footing centre, 15 mm cells to 0.12 m depth
     - {name: centre_column, point: [0.15, 0.027273, 0.15], direction: [0, 0, -1], size: 0.015, width: 0.05, count: 8}
+references:
+  - {name: ci_reference, file: reference/footing_N1.csv, x: stage, y: footing_settlement,
+     tolerance: 0.15, tolerance_measure: max_rel, model_points: stage_ends}

@@ -1,6 +1,6 @@
 # CI variant of cases/footing_N2.yaml (regression tests): strip footing on sand with two geogrid
-# layers 25 mm (0.33 B) and 50 mm (0.66 B) below the base. Same materials (Table 2) and protocol as the full case, on a
-# smaller domain at a coarser resolution:
+# layers 25 mm (0.33 B) and 50 mm (0.66 B) below the base. Same materials (Table 2) and protocol
+# as the full case, on a smaller domain at a coarser resolution:
 #   - spheres of mean diameter 15.3 mm (30 × D50; the full case: 10.2 mm, 20 ×), standard
 #     deviation 3.0 mm (the paper's 2.0 mm scaled in proportion);
 #   - a 0.3 m long box (4 B; the full case 1.1 m), 0.15 m deep (6 layers of 25 mm, 2 B), and a
@@ -25,11 +25,41 @@
 # thickness, and the settlement is that of a slice, not of the 300 mm strip.
 #
 # Parameters the paper does not give, chosen here (as in the full case, reasons there):
-# η_r = 0.1, rough base (footing.friction_angle = the sand's, 34.2°), footing servo gain 0.3 and
-# speed cap 0.05 m/s, settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice
-# needs a denser cloud to fit under the cap).
+# η_r = 0.1, rough base (footing.friction_angle = the sand's, 34.2°), footing placed on the
+# surface at the first pressure stage, footing servo gain 0.3 and speed cap 0.05 m/s, a 0.3 s
+# settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice needs a denser
+# cloud to fit under the cap).
 #
-# Measured run time: see the end of this file.
+# Increments: 15, 30 and 45 kPa, each held 0.6 s of simulated time (stages[].duration, about
+# 41,000 steps), not to a convergence test (cases/footing_N1.yaml says why). The pressures stay
+# below the unreinforced CI sample's failure: in a run at 20, 40, 60 kPa the N = 0 footing could
+# not hold 60 kPa (the servo at its speed cap, 37 mm settlement and plunging at the stage end)
+# while the N = 1 footing held it at 13.8 mm (same samples); a stage past failure ends anywhere
+# along the plunge, which makes a poor regression point.
+#
+# Measured (1 OpenMP thread, OMP_WAIT_POLICY=passive, 2-core machine at load average 12-14 from
+# other developers' work and 3 of these runs at once, so wall ≫ CPU): 507 spheres (N = 0: 588;
+# the split placement's levelling and the layers rained onto the grids leave 14 % fewer), 252
+# elements, 163,695 DE steps of preparation and 145,530 (14,553 FE steps) of the 4 stages (each
+# ended on its duration); CPU 68.6 s, wall 348 s (the reference run: CPU 74.0 s, wall 596 s at
+# load 12-17). Settlement 10.00, 16.10 and 18.03 mm at 15, 30 and 45 kPa; upper grid (layer0)
+# max deflection 8.51, 14.57, 16.54 mm and σ_xx 3.70, 4.45, 5.38 MPa; lower grid (layer1) 0.89,
+# 7.40, 8.95 mm and 0.22, 3.10, 4.33 MPa: the upper layer deflects and stretches more (paper
+# §4.2; tests/regression/footing_statements_test.cpp). Not held: "N = 2 settles less than
+# N = 1" (N = 1: 6.70, 9.08, 12.63 mm; with seed 7 N = 2 7.86, 13.73, 18.43 mm against N = 1
+# 6.11, 10.68, 13.14 mm) and "the N = 1 grid deflects more than the N = 2 grids" (N = 1: 5.44,
+# 7.95, 11.78 mm). The reinforced CI samples are looser (fewer spheres) and their grids are only
+# 1.6 mean diameters apart at this resolution.
+#
+# Reference and tolerance: cases/ci/reference/footing_N2.csv is this case's own run (its header
+# says which), footing_settlement at the stage ends against the stage index (the stage, not the
+# measured pressure, is the x: a stage past failure would not hold its pressure). Tolerance
+# max_rel 0.15. Why: runs are bitwise reproducible with one build (1 and 2 threads give the same
+# bits: measured on the N = 0 case); another compiler or CPU changes round-off and a granular
+# trajectory then drifts to an equivalent but different arrangement, whose scatter is measured by
+# another sample (seed 7 instead of 6, same case): largest stage-end difference 2.4 mm at 30 kPa,
+# 13.1 % of the largest settlement. 0.15 lies above that scatter for the reinforced cases, so only
+# a change larger than a change of sample fails.
 run:
   local_damping: 0.2             # Table 2
 materials:
@@ -111,3 +141,6 @@ outputs:
            layer0_max_deflection, layer0_max_tension, layer1_max_deflection, layer1_max_tension]
   stress_cells:                  # Fig. 14: under the footing centre, 15 mm cells to 0.12 m depth
     - {name: centre_column, point: [0.15, 0.027273, 0.15], direction: [0, 0, -1], size: 0.015, width: 0.05, count: 8}
+references:
+  - {name: ci_reference, file: reference/footing_N2.csv, x: stage, y: footing_settlement,
+     tolerance: 0.15, tolerance_measure: max_rel, model_points: stage_ends}

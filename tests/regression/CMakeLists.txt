@@ -58,16 +58,14 @@ foreach(_check "small_grid;exceeds the tolerance" "out_of_range;no reference poi
                        PASS_REGULAR_EXPRESSION "${_expect}")
 endforeach()
 
-# The strip footing's statements (§4.2, footing_statements_test.cpp) on the outputs of the three
-# footing CI runs: the runs are fixtures, so `ctest -R regression_statements_footing` runs them
-# first, and their outputs are read from <this folder>/<case>/out.h5.
+# The strip footing's statements (§4.2, footing_statements_test.cpp) on the outputs of the footing
+# CI runs: the runs are fixtures, so `ctest -R regression_statements_footing` runs them first, and
+# their outputs are read from <this folder>/<case>/out.h5.
 add_executable(test_regression_footing_statements footing_statements_test.cpp)
 target_link_libraries(test_regression_footing_statements PRIVATE fedem::fedem fedem::io GTest::gtest GTest::gtest_main)
 fedem_set_warnings(test_regression_footing_statements)
-foreach(_case footing_N0 footing_N1 footing_N2)
-  set_tests_properties(regression_${_case} PROPERTIES FIXTURES_SETUP ci_${_case})
-endforeach()
+set_tests_properties(regression_footing_N2 PROPERTIES FIXTURES_SETUP ci_footing_N2)
 add_test(NAME regression_statements_footing COMMAND test_regression_footing_statements)
 set_tests_properties(regression_statements_footing PROPERTIES LABELS "regression;coupling" TIMEOUT 120
-                     FIXTURES_REQUIRED "ci_footing_N0;ci_footing_N1;ci_footing_N2"
+                     FIXTURES_REQUIRED ci_footing_N2
                      ENVIRONMENT "FEDEM_REGRESSION_DIR=${CMAKE_CURRENT_BINARY_DIR}")
