@@ -45,7 +45,7 @@
 # load 12-17). Settlement 10.00, 16.10 and 18.03 mm at 15, 30 and 45 kPa; upper grid (layer0)
 # max deflection 8.51, 14.57, 16.54 mm and σ_xx 3.70, 4.45, 5.38 MPa; lower grid (layer1) 0.89,
 # 7.40, 8.95 mm and 0.22, 3.10, 4.33 MPa: the upper layer deflects and stretches more (paper
-# §4.2; tests/regression/footing_statements_test.cpp). Not held: "N = 2 settles less than
+# §4.2; tests/regression/paper_statements_test.cpp). Not held: "N = 2 settles less than
 # N = 1" (N = 1: 6.70, 9.08, 12.63 mm; with seed 7 N = 2 7.86, 13.73, 18.43 mm against N = 1
 # 6.11, 10.68, 13.14 mm) and "the N = 1 grid deflects more than the N = 2 grids" (N = 1: 5.44,
 # 7.95, 11.78 mm). The reinforced CI samples are looser (fewer spheres) and their grids are only

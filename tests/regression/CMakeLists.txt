@@ -44,6 +44,7 @@ function(fedem_add_statement_test group)
                        ENVIRONMENT "FEDEM_REGRESSION_DIR=${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
 fedem_add_statement_test(PulloutStatements pullout_49kPa pullout_93kPa)
+fedem_add_statement_test(FootingStatements footing_N2)
 
 # The checker itself must fail on a case it cannot pass: an exceeded tolerance, and a reference
 # that compares no point (which would otherwise pass on zero error).
@@ -57,15 +58,3 @@ foreach(_check "small_grid;exceeds the tolerance" "out_of_range;no reference poi
   set_tests_properties(regression_checker_${_name} PROPERTIES LABELS "regression;fe" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "${_expect}")
 endforeach()
-
-# The strip footing's statements (§4.2, footing_statements_test.cpp) on the outputs of the footing
-# CI runs: the runs are fixtures, so `ctest -R regression_statements_footing` runs them first, and
-# their outputs are read from <this folder>/<case>/out.h5.
-add_executable(test_regression_footing_statements footing_statements_test.cpp)
-target_link_libraries(test_regression_footing_statements PRIVATE fedem::fedem fedem::io GTest::gtest GTest::gtest_main)
-fedem_set_warnings(test_regression_footing_statements)
-set_tests_properties(regression_footing_N2 PROPERTIES FIXTURES_SETUP ci_footing_N2)
-add_test(NAME regression_statements_footing COMMAND test_regression_footing_statements)
-set_tests_properties(regression_statements_footing PROPERTIES LABELS "regression;coupling" TIMEOUT 120
-                     FIXTURES_REQUIRED ci_footing_N2
-                     ENVIRONMENT "FEDEM_REGRESSION_DIR=${CMAKE_CURRENT_BINARY_DIR}")

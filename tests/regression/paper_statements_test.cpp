@@ -118,4 +118,34 @@ TEST(PulloutStatements, DisplacementAndTensionLargestAtTheFront) {
   }
 }
 
+/// Stage ends of a footing run where the footing presses on the sand (the loading stages; the
+/// settle stage ends with the footing clear of it, at zero pressure).
+std::vector<std::size_t> loading_stage_ends(const OutputFile& f) {
+  const StageEnds q = stage_ends(f, "footing_pressure");
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k < q.value.size(); ++k)
+    if (q.value[k] > 0.0) rows.push_back(k);
+  return rows;
+}
+
+// §4.2, Figs. 12-13: with two grid layers under the footing, the upper one deflects and
+// stretches more than the lower, at every pressure. Not checked, because they do not hold in the
+// CI footing runs (figures in cases/ci/footing_N*.yaml): "N = 2 settles less than N = 1, which
+// settles less than N = 0, at the same pressure" (Fig. 11: the CI runs settle in the reverse
+// order at every pressure) and "the grid deflects and stretches more for N = 1 than for N = 2"
+// (Fig. 13).
+TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
+  const OutputFile f(run_output("footing_N2"));
+  const std::vector<std::size_t> loads = loading_stage_ends(f);
+  ASSERT_GE(loads.size(), 2u) << "footing_N2 has fewer than two loading stages";
+  const StageEnds d_up = stage_ends(f, "layer0_max_deflection"), d_low = stage_ends(f, "layer1_max_deflection");
+  const StageEnds t_up = stage_ends(f, "layer0_max_tension"), t_low = stage_ends(f, "layer1_max_tension");
+  for (std::size_t k : loads) {
+    EXPECT_GT(d_up.value[k], d_low.value[k])
+        << "stage " << k << ": deflection upper " << d_up.value[k] << " m, lower " << d_low.value[k] << " m";
+    EXPECT_GT(t_up.value[k], t_low.value[k])
+        << "stage " << k << ": σ_xx upper " << t_up.value[k] << " Pa, lower " << t_low.value[k] << " Pa";
+  }
+}
+
 }  // namespace
