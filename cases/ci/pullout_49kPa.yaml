@@ -78,8 +78,10 @@ references:
   # machine, but any change of round-off (another compiler, a reordered sum) drifts the granular
   # trajectory to a different, equivalent arrangement, and at 871 spheres that is as different as
   # another seed. The session-2 references (875 spheres) no longer reproduced on this session's
-  # machine (871 spheres, 26 % off); the cause was not found (glibc's FMA and non-FMA libm paths
-  # and a perturbed heap give the same 871). This test therefore catches gross changes only;
+  # machine (871 spheres, 26 % off) with the same commit. Likely cause: the default build
+  # optimises for the build machine's CPU (FEDEM_NATIVE, -march=native), so FMA contraction and
+  # Eigen's vector width follow the CPU; not libm (glibc's FMA and non-FMA paths give the same
+  # 871 here) nor heap contents (MALLOC_PERTURB_ too). This test therefore catches gross changes;
   # tests/regression/paper_statements_test.cpp checks the paper's statements on the same runs.
   - {name: ci_reference, file: reference/pullout_49kPa.csv, x: clamp_displacement, y: clamp_force_per_width,
      tolerance: 0.35, tolerance_measure: max_rel, model_points: stage_ends}
