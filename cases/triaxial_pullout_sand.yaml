@@ -9,7 +9,7 @@
 # maximum is the peak friction angle.
 #
 # Full case: a 100 × 100 × 200 mm cell (about 20 × 20 × 40 mean diameters, ~16,000 spheres) and
-# 12 % axial strain. The CI variant is cases/ci-pending/triaxial_pullout_sand.yaml (a 50 mm cube).
+# 12 % axial strain. The CI variant is cases/ci/triaxial_pullout_sand.yaml (a 50 mm cube).
 #
 # Parameters the paper does not give, chosen here:
 #   η_r = 0.1            rolling friction coefficient (the project's value for both sands,

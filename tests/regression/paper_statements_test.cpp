@@ -109,7 +109,8 @@ TEST(PulloutStatements, DisplacementAndTensionLargestAtTheFront) {
     for (std::size_t k = 0; k < p.s.size(); ++k) {
       EXPECT_LE(-p.u(k, 0), front_u + 1e-12) << name << " at s = " << p.s[k] << " m";
       if (!std::isfinite(p.tension[k])) continue;
-      EXPECT_LE(p.tension[k], front_p) << name << " at s = " << p.s[k] << " m";
+      // Round-off allowance: node planes that cut the same elements give P equal to the last bits.
+      EXPECT_LE(p.tension[k], front_p * (1.0 + 1e-9)) << name << " at s = " << p.s[k] << " m";
       if (p.s[k] > 0.5 * length) {
         EXPECT_LT(p.tension[k], 0.5 * front_p)
             << name << " at s = " << p.s[k] << " m: P " << p.tension[k] << " N against " << front_p << " N at the front";

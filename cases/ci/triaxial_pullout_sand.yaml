@@ -1,8 +1,8 @@
 # Drained triaxial compression of the pullout sand (paper §3.1, Table 1), CI variant.
 #
-# Location: cases/ci-pending/, not cases/ci/: the regression suite runs every cases/ci/*.yaml and
-# requires a reference curve with a tolerance; this variant moves to cases/ci/ with a reference made
-# from its own run (scripts/regenerate_reference.sh --new cases/ci/reference/<name>.csv <x> <y> -- <case>).
+# Regression: tests/regression runs it and compares the mobilised friction angle with the
+# reference below; tests/regression/paper_statements_test.cpp checks its peak against the
+# paper's 29.9°.
 #
 # What it calibrates: the paper chose the particle parameters of Table 1 so that a numerical
 # triaxial test gave the laboratory peak friction angle of Silica Sand No. 5, 29.9° (D_r 70 %).
@@ -88,7 +88,8 @@ outputs:
   series: [time, stage, steps, unbalanced_force, axial_strain, volumetric_strain, sigma1, sigma3, deviator_stress,
            friction_angle]
 #
-# Measured (commit of this file, `fedem-run cases/ci-pending/triaxial_pullout_sand.yaml --threads 2`):
+# Measured in session 2 (`fedem-run cases/ci-pending/triaxial_pullout_sand.yaml --threads 2`, on that
+# session's machine; this session's runs are in the references' comments above):
 #   run time 143 s wall, 29.6 s CPU, on the 2-core machine under a load average of ~12 (other
 #   builds running: this job got 20 % of the CPUs); packing 25,500 steps to porosity 0.3900 of the
 #   core, 1022 spheres.
