@@ -71,10 +71,10 @@ outputs:
     - {name: member0, point: [0.01684, 0.01875, 0.0304], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
 references:
   # fedem's own run of this case (header of the CSV). Tolerance: 35 % of the largest force on the
-  # converged stage ends, from the measured scatter between samples: the 49 kPa case over seeds
-  # 11-14 (same build) ended its pulls at 5779-6994 N/m (2.5 mm) and 8366-10342 N/m (5 mm)
-  # against 4553 and 8039 N/m for seed 49, a largest deviation of 30 % of the reference's largest
-  # force. Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
+  # converged stage ends, from the measured scatter between samples: this case over seeds 11-14
+  # (same build) ended its pulls at 8213-9373 N/m (2.5 mm) and 13036-15636 N/m (5 mm) against
+  # 6550 and 12551 N/m for seed 49, a largest deviation of 25 % of the reference's largest force
+  # (30 % in the 49 kPa case). Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
   # machine, but any change of round-off (another compiler, a reordered sum) drifts the granular
   # trajectory to a different, equivalent arrangement, and at 871 spheres that is as different as
   # another seed. The session-2 references (875 spheres) no longer reproduced on this session's

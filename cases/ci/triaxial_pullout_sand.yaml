@@ -87,6 +87,15 @@ outputs:
   snapshots: false
   series: [time, stage, steps, unbalanced_force, axial_strain, volumetric_strain, sigma1, sigma3, deviator_stress,
            friction_angle]
+references:
+  # fedem's own run of this case (seed 1, header of the CSV), every record. Measure rms_rel (RMS
+  # of the difference over the reference's largest value): the curve rises from 0 to 25° within
+  # the first 1 % of strain, so a sample that reaches it a little later differs by up to 8° at a
+  # point there (max_rel 0.26-0.29 between seeds) while the curves agree elsewhere. Tolerance 0.08
+  # from the measured scatter between samples: seeds 2, 3, 4 against seed 1 gave rms_rel 0.029,
+  # 0.052, 0.030 (peaks 30.9°, 31.5°, 30.5° against 30.3°), same build, this session's machine.
+  - {name: ci_reference, file: reference/triaxial_pullout_sand.csv, x: axial_strain, y: friction_angle,
+     tolerance: 0.08, tolerance_measure: rms_rel}
 #
 # Measured in session 2 (`fedem-run cases/ci-pending/triaxial_pullout_sand.yaml --threads 2`, on that
 # session's machine; this session's runs are in the references' comments above):

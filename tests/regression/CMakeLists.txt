@@ -32,19 +32,20 @@ endforeach()
 add_executable(test_regression_paper_statements paper_statements_test.cpp)
 target_link_libraries(test_regression_paper_statements PRIVATE fedem::io GTest::gtest GTest::gtest_main)
 fedem_set_warnings(test_regression_paper_statements)
-function(fedem_add_statement_test group)
+function(fedem_add_statement_test group module)
   set(_fixtures "")
   foreach(_case ${ARGN})
     list(APPEND _fixtures ci_${_case})
   endforeach()
   add_test(NAME regression_statements_${group}
            COMMAND test_regression_paper_statements --gtest_filter=${group}.*)
-  set_tests_properties(regression_statements_${group} PROPERTIES LABELS "regression;coupling" TIMEOUT 120
+  set_tests_properties(regression_statements_${group} PROPERTIES LABELS "regression;${module}" TIMEOUT 120
                        FIXTURES_REQUIRED "${_fixtures}"
                        ENVIRONMENT "FEDEM_REGRESSION_DIR=${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
-fedem_add_statement_test(PulloutStatements pullout_49kPa pullout_93kPa)
-fedem_add_statement_test(FootingStatements footing_N2)
+fedem_add_statement_test(PulloutStatements coupling pullout_49kPa pullout_93kPa)
+fedem_add_statement_test(FootingStatements coupling footing_N2)
+fedem_add_statement_test(TriaxialStatements de triaxial_pullout_sand)
 
 # The checker itself must fail on a case it cannot pass: an exceeded tolerance, and a reference
 # that compares no point (which would otherwise pass on zero error).

@@ -149,4 +149,17 @@ TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
   }
 }
 
+// §3.1: the particle parameters of Table 1 were chosen so that a numerical drained triaxial test
+// of the pullout sand gives the laboratory peak friction angle, 29.9°. fedem's CI triaxial (a
+// 50 mm cube of 1022 spheres at 15× D50, σ3 = 49 kPa) must reproduce it within 2°, the
+// accuracy this project asks of a calibration on a cell of ten diameters a side. Measured peaks
+// over seeds 1-4: 30.3°, 30.9°, 31.5°, 30.5° (cases/ci/triaxial_pullout_sand.yaml).
+TEST(TriaxialStatements, PeakFrictionAngleMatchesThePapersCalibration) {
+  const OutputFile f(run_output("triaxial_pullout_sand"));
+  const std::vector<double> phi = f.series("friction_angle").values;
+  ASSERT_FALSE(phi.empty());
+  const double peak = *std::max_element(phi.begin(), phi.end());
+  EXPECT_NEAR(peak, 29.9, 2.0) << "peak mobilised friction angle " << peak << "°";
+}
+
 }  // namespace
