@@ -8,7 +8,12 @@ option(FEDEM_BUILD_BENCHMARKS "Build the benchmarks" ${FEDEM_IS_TOP_LEVEL})
 option(FEDEM_BUILD_APPS "Build the command-line driver" ON)
 option(FEDEM_WITH_OPENMP "Parallelise kernels with OpenMP" ON)
 option(FEDEM_WITH_IO "Build fedem::io (YAML cases, HDF5 output)" ON)
-option(FEDEM_NATIVE "Optimise for the build machine's CPU (-march=native); turn off for portable binaries" ON)
+# Off by default: a portable x86-64 build runs the same instructions on every CPU, so a case gives
+# bitwise the same result on any machine with the same compiler (the regression references in
+# cases/ci were made so). -march=native lets FMA contraction and Eigen's vector width follow the
+# build machine's CPU: faster, but a granular run then drifts to a different sample arrangement
+# from one CPU model to the next (session 3 measured 871 against 875 spheres in the CI pullout).
+option(FEDEM_NATIVE "Optimise for the build machine's CPU (-march=native): faster, results differ between CPU models" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
