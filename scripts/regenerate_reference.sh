@@ -41,7 +41,7 @@ make_reference() {
     "$run" "$@" -o "$work/out.h5" --summary "$work/summary.json" --quiet
   "$export_ref" "$work/out.h5" --x "$x" --y "$y" --points "$points" -o "$ref" --overwrite \
     --rerun "$*" --commit "$commit" --resolution "${RESOLUTION:-the case file with the --set overrides of the command}" \
-    --note "machine load (1, 5, 15 min) at the start: $load; OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}; $(nproc) cores"
+    --note "machine load (1, 5, 15 min) at the start: $load; OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}; $(nproc --all) cores"
   rm -rf "$work"
   echo "regenerate_reference: wrote $ref"
 }

@@ -77,11 +77,11 @@ references:
   # force. Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
   # machine, but any change of round-off (another compiler, a reordered sum) drifts the granular
   # trajectory to a different, equivalent arrangement, and at 871 spheres that is as different as
-  # another seed. The session-2 references (875 spheres) no longer reproduced on this session's
-  # machine (871 spheres, 26 % off) with the same commit. Likely cause: the default build
-  # optimises for the build machine's CPU (FEDEM_NATIVE, -march=native), so FMA contraction and
-  # Eigen's vector width follow the CPU; not libm (glibc's FMA and non-FMA paths give the same
-  # 871 here) nor heap contents (MALLOC_PERTURB_ too). This test therefore catches gross changes;
-  # tests/regression/paper_statements_test.cpp checks the paper's statements on the same runs.
+  # another seed. Measured: the session-2 references came from a -march=native build (875 spheres
+  # after the split placement); a portable build of the same commit gives 871 spheres and stage-end
+  # forces 29-32 % away (this session, same machine, both builds). Since session 3 the default
+  # build is portable (FEDEM_NATIVE=OFF): the same compiler should then give bitwise these results
+  # on every x86-64 CPU (not yet checked on a second machine); the references are portable runs.
+  # This test still catches gross changes only; tests/regression/paper_statements_test.cpp checks the paper's statements on the same runs.
   - {name: ci_reference, file: reference/pullout_49kPa.csv, x: clamp_displacement, y: clamp_force_per_width,
      tolerance: 0.35, tolerance_measure: max_rel, model_points: stage_ends}
