@@ -93,7 +93,12 @@ references:
   # the first 1 % of strain, so a sample that reaches it a little later differs by up to 8° at a
   # point there (max_rel 0.26-0.29 between seeds) while the curves agree elsewhere. Tolerance 0.08
   # from the measured scatter between samples: seeds 2, 3, 4 against seed 1 gave rms_rel 0.029,
-  # 0.052, 0.030 (peaks 30.9°, 31.5°, 30.5° against 30.3°), same build, this session's machine.
+  # 0.052, 0.030 (peaks 30.9°, 31.5°, 30.5° against 30.3°), same build, this session's machine
+  # (numpy interpolation of every record). Known flaw: the recording starts with the consolidation
+  # (axial strain from the initial cell, 0-0.16 %, φ ≈ 0) before the shear restarts the strain
+  # from 0, and the comparison takes the first bracketing segment, so small shear strains meet
+  # consolidation records: the identical run scores rms_rel 0.018 (max_rel 0.24), not 0. A
+  # reference restricted to triaxial.from_stage would remove that; not done yet.
   - {name: ci_reference, file: reference/triaxial_pullout_sand.csv, x: axial_strain, y: friction_angle,
      tolerance: 0.08, tolerance_measure: rms_rel}
 #
