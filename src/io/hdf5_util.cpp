@@ -1,5 +1,7 @@
 #include "detail/hdf5_util.hpp"
 
+#include <cstdio>
+
 #include "fedem/core/error.hpp"
 
 namespace fedem::io::detail {
@@ -169,6 +171,12 @@ void append(hid_t dataset, hid_t type, const void* value) {
   check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "select");
   H5Handle mem(check(H5Screate_simple(1, count, nullptr), "create dataspace"));
   check_status(H5Dwrite(dataset, type, mem.get(), space.get(), H5P_DEFAULT, value), "append to dataset");
+}
+
+std::string stage_group(long stage) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "stage_%03ld", stage);
+  return buf;
 }
 
 }  // namespace fedem::io::detail

@@ -21,12 +21,6 @@ const char* const kDoubleStageFields[] = {"end_time", "unbalanced_force", "fe_re
 const char* const kIntStageFields[] = {"converged", "steps"};
 const char* const kStringStageFields[] = {"name", "reason"};
 
-std::string stage_group(int stage) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "stage_%03d", stage);
-  return buf;
-}
-
 }  // namespace
 
 struct Hdf5Writer::Impl {
@@ -105,7 +99,7 @@ std::unique_ptr<Hdf5Writer> Hdf5Writer::reopen(const std::string& path, const st
   // Drop snapshots and profiles of stages the checkpoint had not finished; keep the others.
   H5Handle snaps = detail::open_group(f, "snapshots");
   for (int s = 0;; ++s) {
-    const std::string name = stage_group(s);
+    const std::string name = detail::stage_group(s);
     if (H5Lexists(snaps.get(), name.c_str(), H5P_DEFAULT) <= 0) {
       if (s >= stages) break;
       continue;
@@ -132,7 +126,7 @@ std::unique_ptr<Hdf5Writer> Hdf5Writer::reopen(const std::string& path, const st
     H5Gget_objname_by_idx(profiles.get(), k, buf, sizeof buf);
     H5Handle p = detail::open_group(profiles.get(), buf);
     for (int s = stages;; ++s) {
-      const std::string name = stage_group(s);
+      const std::string name = detail::stage_group(s);
       if (H5Lexists(p.get(), name.c_str(), H5P_DEFAULT) <= 0) break;
       H5Ldelete(p.get(), name.c_str(), H5P_DEFAULT);
     }
@@ -179,7 +173,7 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
     for (const scene::ProfileSpec& p : c.outputs.profiles) {
       H5Handle g = H5Lexists(profiles.get(), p.name.c_str(), H5P_DEFAULT) > 0 ? detail::open_group(profiles.get(), p.name)
                                                                              : detail::create_group(profiles.get(), p.name);
-      H5Handle s = detail::create_group(g.get(), stage_group(stage));
+      H5Handle s = detail::create_group(g.get(), detail::stage_group(stage));
       const auto pts = scene.fe().displacement_profile(p.point, p.direction, p.tolerance);
       std::vector<double> sv, pos, disp;
       for (const auto& q : pts) {
@@ -217,7 +211,7 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
     for (const scene::StressCellSpec& p : c.outputs.stress_cells) {
       H5Handle g = H5Lexists(profiles.get(), p.name.c_str(), H5P_DEFAULT) > 0 ? detail::open_group(profiles.get(), p.name)
                                                                              : detail::create_group(profiles.get(), p.name);
-      H5Handle s = detail::create_group(g.get(), stage_group(stage));
+      H5Handle s = detail::create_group(g.get(), detail::stage_group(stage));
       const auto cells = scene.stress_profile(p);
       std::vector<double> dist, centre, stress;
       std::vector<std::int64_t> contacts;
@@ -238,9 +232,9 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
   }
   if (snapshot) {
     H5Handle snaps = detail::open_group(f, "snapshots");
-    H5Handle g = detail::create_group(snaps.get(), stage_group(stage));
+    H5Handle g = detail::create_group(snaps.get(), detail::stage_group(stage));
     XdmfSnapshot x;
-    x.group = "/snapshots/" + stage_group(stage);
+    x.group = "/snapshots/" + detail::stage_group(stage);
     x.name = r.name;
     x.time = r.end_time;
     if (scene.has_de()) {

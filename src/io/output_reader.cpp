@@ -1,6 +1,5 @@
 #include "fedem/io/output_reader.hpp"
 
-#include <cstdio>
 #include <filesystem>
 
 #include "detail/hdf5_util.hpp"
@@ -62,9 +61,7 @@ std::string OutputFile::attribute(const std::string& name) const {
 }
 
 OutputProfile OutputFile::profile(const std::string& name, long stage) const {
-  char group[32];
-  std::snprintf(group, sizeof group, "stage_%03ld", stage);
-  const std::string where = "/profiles/" + name + "/" + group;
+  const std::string where = "/profiles/" + name + "/" + detail::stage_group(stage);
   if (!detail::exists(impl_->file.get(), where))
     throw InputError(path_ + ": no profile '" + name + "' at stage " + std::to_string(stage) + " (" + where + ")");
   OutputProfile p;

@@ -68,4 +68,7 @@ std::size_t size_of(hid_t dataset);
 /// Variable-length UTF-8 string type (caller closes).
 H5Handle string_type();
 
+/// Name of a stage's group under /snapshots and /profiles/<name>: stage_NNN (0-based).
+std::string stage_group(long stage);
+
 }  // namespace fedem::io::detail
