@@ -18,6 +18,7 @@
 #include "fedem/de/material.hpp"
 #include "fedem/io/sample_hdf5.hpp"
 #include "fedem/io/sample_text.hpp"
+#include "fedem/scene/box_walls.hpp"
 #include "fedem/scene/reference_error.hpp"
 #include "fedem/scene/sample_generator.hpp"
 #include "fedem/scene/sample_preparation.hpp"
@@ -499,20 +500,7 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
   if (const YAML::Node b = root["box"]) {
     const Vec3 lo = vec(b["min"]), hi = vec(b["max"]);
     if (!(hi.array() > lo.array()).all()) rep.fail(b["max"], "box.max", "must exceed box.min in every component");
-    const Vec3 size = hi - lo;
-    const char* names[3][2] = {{"x_min", "x_max"}, {"y_min", "y_max"}, {"z_min", "z_max"}};
-    for (int axis = 0; axis < 3; ++axis) {
-      const double area = size[(axis + 1) % 3] * size[(axis + 2) % 3];
-      for (int side = 0; side < 2; ++side) {
-        de::Wall w;
-        w.name = names[axis][side];
-        w.normal = Vec3::Zero();
-        w.normal[axis] = side == 0 ? 1.0 : -1.0;
-        w.point = side == 0 ? lo : hi;
-        w.area = area;
-        add_wall(w, b, "box");
-      }
-    }
+    for (scene::WallSpec& w : scene::box_walls(lo, hi)) add_wall(std::move(w.wall), b, "box");
   }
   if (const YAML::Node ws = root["walls"]) {
     for (std::size_t i = 0; i < ws.size(); ++i) {
