@@ -128,18 +128,18 @@ int main(int argc, char** argv) {
     scene::Scene sc(c);
     NoRecorder none;
     scene::StageResult settled;
-    double prep_porosity = 0.0;
-    long prep_steps = 0;
-    bool prep_converged = true;
+    char preparation[160] = "";  // JSON fields of the pack (not kept in a saved state)
     if (saved) {
       io::restore_checkpoint(sc, *saved);
       if (saved->runner.results.empty()) throw fedem::InputError(load + ": the checkpoint holds no settled stage");
       settled = saved->runner.results.back();
     } else {
       if (const auto& r = sc.sample_preparation()) {
-        prep_porosity = r->porosity;
-        prep_steps = r->steps;
-        prep_converged = r->converged;
+        std::snprintf(preparation, sizeof preparation,
+                      "\"preparation_steps\":%ld,\"preparation_porosity\":%.4f,\"preparation_converged\":%s,", r->steps,
+                      r->porosity, r->converged ? "true" : "false");
+        std::fprintf(stderr, "sample: packed in %ld DE steps, porosity %.4f%s%s\n", r->steps, r->porosity,
+                     r->converged ? "" : ", not converged: ", r->message.c_str());
       }
       scene::StageRunner runner(sc, none);
       runner.run(nullptr, [](const scene::Progress& g) {
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
         "{\"benchmark\":\"coupled_slab\",\"particles\":%d,\"facets\":%d,\"elements\":%d,\"nodes\":%d,\"threads\":%d,"
         "\"n_substeps\":%d,\"de_time_step\":%.6e,\"fe_time_step\":%.6e,\"fe_steps\":%ld,\"de_steps\":%ld,"
         "\"facet_contacts\":%d,\"pair_contacts\":%d,\"wall_contacts\":%d,"
-        "\"loaded_state\":%s,\"preparation_steps\":%ld,\"preparation_porosity\":%.4f,\"preparation_converged\":%s,"
+        "\"loaded_state\":%s,%s"
         "\"settled\":%s,\"settle_de_steps\":%ld,\"settle_unbalanced_force_ratio\":%.4e,\"settle_fe_residual_ratio\":%.4e,"
         "\"settle_servo_error\":%.4e,\"settle_seconds\":%.2f,"
         "\"unbalanced_force_ratio_end\":%.4e,\"fe_residual_ratio_end\":%.4e,"
@@ -178,8 +178,7 @@ int main(int argc, char** argv) {
         static_cast<int>(sc.fe().mesh().element_count()), static_cast<int>(sc.fe().node_count()), threads,
         cp.substeps(), sc.de().time_step(), cp.fe_time_step(), fe_steps, de_steps,
         static_cast<int>(cp.facet_contacts().size()), static_cast<int>(st.pair_contacts),
-        static_cast<int>(st.wall_contacts), saved ? "true" : "false", prep_steps, prep_porosity,
-        prep_converged ? "true" : "false", settled.converged ? "true" : "false", settled.steps,
+        static_cast<int>(st.wall_contacts), saved ? "true" : "false", preparation, settled.converged ? "true" : "false", settled.steps,
         settled.unbalanced_force, settled.fe_residual, settled.servo_error, settle_seconds,
         sc.unbalanced_force_ratio(), sc.fe().residual_ratio(), seconds, seconds / static_cast<double>(de_steps),
         n * static_cast<double>(de_steps) / seconds, t_de / parts, t_fe / parts, t_cp / parts,
