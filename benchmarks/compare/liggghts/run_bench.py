@@ -71,10 +71,15 @@ def main():
     if os.geteuid() == 0:  # Open MPI refuses root without these
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     logfile = os.path.join(work, "log.liggghts")
+    stamps = os.path.join(work, "cpu_stamps.txt")
+    if os.path.exists(stamps):
+        os.remove(stamps)
     cmd = [a.mpirun, "-np", str(a.ranks), "--bind-to", "none", a.liggghts,
            "-in", os.path.join(HERE, "bench.liggghts"), "-log", logfile, "-screen", "none",
            "-var", "data", os.path.join(work, "bed.data"), "-var", "params", os.path.join(work, "params.liggghts"),
            "-var", "dt", repr(bed["dt"]), "-var", "skin", repr(bed["skin"]), "-var", "rolling", a.rolling,
+           "-var", "state", os.path.join(HERE, "state.liggghts"),
+           "-var", "stamp", os.path.join(HERE, "cpu_stamp.sh"), "-var", "stamps", stamps,
            "-var", "warmup", str(a.warmup), "-var", "steps", str(a.steps)]
     run = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=work)
     log = open(logfile).read() if os.path.exists(logfile) else ""
@@ -85,23 +90,33 @@ def main():
     loops = re.findall(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", log)
     builds = re.findall(r"Neighbor list builds = (\d+)", log)
     blocks = thermo_blocks(log)
-    if len(loops) != 3 or len(blocks) != 3:
+    # Runs: warm-up, state (0 steps), timed, state (0 steps).
+    if len(loops) != 4 or len(blocks) != 4:
         fail(f"unexpected log layout: {len(loops)} runs, {len(blocks)} thermo tables (log {logfile})")
-    seconds, procs, steps, atoms = float(loops[1][0]), int(loops[1][1]), int(loops[1][2]), int(loops[1][3])
-    start, end, final = blocks[1][0], blocks[1][-1], blocks[2][-1]
+    seconds, procs, steps, atoms = float(loops[2][0]), int(loops[2][1]), int(loops[2][2]), int(loops[2][3])
+    before, after = blocks[1][-1], blocks[3][-1]
+    # CPU time of the timed run (rank 0; with one rank the whole process, as fedem-bench-de's).
+    ticks = [sum(int(v) for v in l.split()[1:3]) for l in open(stamps)] if os.path.exists(stamps) else []
+    cpu = (ticks[1] - ticks[0]) / os.sysconf("SC_CLK_TCK") if len(ticks) == 2 else None
     n = bed["particles"]
     out = {
         "benchmark": "de_bed_liggghts", "code": "LIGGGHTS-PUBLIC 3.8.0", "rolling": a.rolling,
         "optimized_contact_model": "not located in any whitelist" not in log,
         "particles": n, "threads": procs, "ranks": procs, "steps": steps, "dt": bed["dt"],
-        "contacts": int(round(final["ncont"] / 2)),  # contact/atom counts each pair twice
-        "rebuilds": int(builds[1]) if len(builds) > 1 else None, "lost_atoms": n - atoms,
+        "contacts": int(round(after["ncont"] / 2)),  # contact/atom counts each pair twice
+        "contacts_start": int(round(before["ncont"] / 2)),
+        "rebuilds": int(builds[2]) if len(builds) > 2 else None, "lost_atoms": n - atoms,
         "seconds": seconds, "seconds_per_step": seconds / steps,
         "particle_steps_per_second": n * steps / seconds,
-        # Bed state over the timed run: mean translational KE per sphere [J], fastest sphere [m/s],
-        # drift of the mean height [m].
-        "mean_ke_start": start["ket"] / n, "mean_ke_end": end["ket"] / n,
-        "vmax_end": end["vmax"], "zmean_drift": end["zmean"] - start["zmean"],
+        "cpu_seconds_per_step": cpu / steps if cpu is not None and procs == 1 else None,
+        "rank0_cpu_seconds_per_step": cpu / steps if cpu is not None else None,
+        # Bed state at the start and end of the timed run: mean translational KE per sphere [J]
+        # of all spheres and of those touching another sphere, fastest sphere of each [m/s],
+        # spheres touching no sphere, drift of the mean height [m].
+        "mean_ke_start": before["ket"] / n, "mean_ke_end": after["ket"] / n,
+        "mean_ke_touching_end": after["kec"] / max(after["ntouch"], 1.0),
+        "vmax_end": after["vall"], "vmax_touching_end": after["vc"],
+        "free_spheres": int(n - after["ntouch"]), "zmean_drift": after["zmean"] - before["zmean"],
         "warmup_steps": a.warmup, "radius_classes": bed["types"] - 1,
         "max_rel_radius_error": bed["max_rel_radius_error"],
     }
