@@ -88,6 +88,8 @@ def main():
         fail(f"LIGGGHTS failed (exit {run.returncode}): {' | '.join(err) or run.stderr.strip()[-500:]} (log {logfile})")
 
     loops = re.findall(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", log)
+    pair_t = re.findall(r"Pair  time \(%\) = (\S+)", log)
+    comm_t = re.findall(r"Comm  time \(%\) = (\S+)", log)
     builds = re.findall(r"Neighbor list builds = (\d+)", log)
     blocks = thermo_blocks(log)
     # Runs: warm-up, state (0 steps), timed, state (0 steps).
@@ -108,6 +110,10 @@ def main():
         "rebuilds": int(builds[2]) if len(builds) > 2 else None, "lost_atoms": n - atoms,
         "seconds": seconds, "seconds_per_step": seconds / steps,
         "particle_steps_per_second": n * steps / seconds,
+        # LIGGGHTS' own split of the loop (rank average): contact forces, and communication,
+        # which includes waiting for the other ranks.
+        "pair_seconds": float(pair_t[2]) if len(pair_t) > 2 else None,
+        "comm_seconds": float(comm_t[2]) if len(comm_t) > 2 else None,
         "cpu_seconds_per_step": cpu / steps if cpu is not None and procs == 1 else None,
         "rank0_cpu_seconds_per_step": cpu / steps if cpu is not None else None,
         # Bed state at the start and end of the timed run: mean translational KE per sphere [J]
