@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <boost/program_options.hpp>
 #include <chrono>
@@ -24,6 +25,7 @@
 #include "fedem/io/checkpoint.hpp"
 #include "fedem/io/hdf5_writer.hpp"
 #include "fedem/io/output_reader.hpp"
+#include "fedem/scene/bearing_capacity.hpp"
 #include "fedem/scene/reference_error.hpp"
 #include "fedem/scene/stage_runner.hpp"
 
@@ -114,6 +116,34 @@ std::string tolerance_verdict(const scene::ReferenceSpec& ref, const scene::Refe
   return scene::within_tolerance(ref, e) ? "ok" : "EXCEEDED";
 }
 
+/// Name of stage `k` ("" outside the list).
+std::string stage_name(const std::vector<scene::StageResult>& stages, int k) {
+  return k >= 0 && k < static_cast<int>(stages.size()) ? stages[static_cast<std::size_t>(k)].name : std::string();
+}
+
+/// The bearing capacity line of the summary table (footing cases).
+void print_bearing_capacity(std::ostream& o, const io::RunSummary& s, const std::vector<scene::StageResult>& stages) {
+  o << "bearing capacity ";
+  if (!s.footing_curve_recorded) {
+    o << "not measured (record footing_pressure, footing_settlement and stage)\n";
+    return;
+  }
+  if (!s.bearing_capacity) {
+    o << "none (the pressure-settlement curve shows no failure)\n";
+    return;
+  }
+  const scene::BearingCapacity& b = *s.bearing_capacity;
+  if (b.criterion == scene::BearingCapacity::Criterion::kPeak) {
+    o << "q_u = " << b.pressure / 1e3 << " kPa at " << b.settlement * 1e3 << " mm settlement (peak, stage '"
+      << stage_name(stages, b.stage) << "')\n";
+    return;
+  }
+  o << b.pressure / 1e3 << " kPa <= q_u < " << b.failed_pressure / 1e3 << " kPa (stage '"
+    << stage_name(stages, b.failed_stage) << "' not carried, settlement runs away";
+  if (b.stage >= 0) o << "; held at " << b.settlement * 1e3 << " mm in stage '" << stage_name(stages, b.stage) << "'";
+  o << ")\n";
+}
+
 void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<scene::StageResult>& stages,
                    const std::vector<scene::ReferenceSpec>& refs) {
   o << "\n---- summary ----\n" << std::setprecision(4);
@@ -127,6 +157,7 @@ void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<s
   for (const scene::StageResult& r : stages)
     o << "  " << std::left << std::setw(16) << r.name << std::right << (r.converged ? " converged    " : " NOT converged")
       << "  " << r.steps << " steps (" << r.reason << ")\n";
+  if (s.footing) print_bearing_capacity(o, s, stages);
   if (!s.errors.empty()) {
     o << "reference          points     RMS abs     max abs     RMS rel     max rel  tolerance\n";
     for (std::size_t k = 0; k < s.errors.size(); ++k) {
@@ -153,7 +184,24 @@ void write_summary_json(const std::string& path, const io::RunSummary& s, const 
       << ", \"steps\": " << r.steps << ", \"end_time\": " << json_number(r.end_time) << ", \"reason\": \""
       << json_escape(r.reason) << "\"}";
   }
-  o << "\n  ],\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n  \"errors\": {";
+  o << "\n  ],\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n  \"ultimate_bearing_capacity\": ";
+  if (const auto& b = s.bearing_capacity) {
+    const bool runaway = b->criterion == scene::BearingCapacity::Criterion::kRunaway;
+    auto name_or_null = [&](int k) {
+      if (k < 0) return std::string("null");
+      std::string q(1, '"');
+      q.append(json_escape(stage_name(stages, k))).push_back('"');
+      return q;
+    };
+    o << "{\"pressure\": " << json_number(b->pressure) << ", \"settlement\": "
+      << (b->stage >= 0 ? json_number(b->settlement) : "null") << ", \"stage\": " << name_or_null(b->stage)
+      << ", \"criterion\": \"" << scene::criterion_name(b->criterion) << "\", \"failed_stage\": "
+      << (runaway ? name_or_null(b->failed_stage) : "null") << ", \"failed_pressure\": "
+      << (runaway ? json_number(b->failed_pressure) : "null") << "}";
+  } else {
+    o << "null";
+  }
+  o << ",\n  \"errors\": {";
   for (std::size_t k = 0; k < s.errors.size(); ++k) {
     const scene::ReferenceError& e = s.errors[k];
     o << (k ? "," : "") << "\n    \"" << json_escape(e.name) << "\": {\"points\": " << e.points
@@ -316,6 +364,16 @@ int run_case_main(int argc, char** argv) {
         y.swap(ys);
       }
       s.errors.push_back(scene::reference_error(r, x, y));
+    }
+    if (c.footing) {
+      s.footing = true;
+      auto recorded = [&](const char* name) {
+        return std::any_of(scene.series().begin(), scene.series().end(), [&](const scene::SeriesInfo& i) { return i.name == name; });
+      };
+      s.footing_curve_recorded = recorded("stage") && recorded("footing_pressure") && recorded("footing_settlement");
+      if (s.footing_curve_recorded)
+        s.bearing_capacity = scene::ultimate_bearing_capacity(c, writer->series("stage"), writer->series("footing_settlement"),
+                                                              writer->series("footing_pressure"));
     }
     writer->write_summary(s);
     std::filesystem::remove(checkpoint);

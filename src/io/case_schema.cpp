@@ -221,6 +221,9 @@ std::vector<KeySpec> build_schema() {
                    "at the start of the first stage with a footing action, move the footing along its normal until it "
                    "touches the highest sphere under its rectangle (paper §4.1: placed at the soil surface), so that "
                    "footing_settlement counts from contact"));
+  s.push_back(real("footing.peak_drop", D, "0.05", "-", 0.0, 1.0, true, true,
+                   "displacement-controlled footing: the ultimate bearing capacity is the peak of the "
+                   "pressure-settlement curve once the pressure has fallen this fraction below it (docs/bearing_capacity.md)"));
   // ---- stages -------------------------------------------------------------------------------
   s.push_back(list("stages", R, "the loading stages, run in order"));
   s.push_back(text("stages[].name", R, "", "stage name (output and log)"));
@@ -397,7 +400,26 @@ std::string schema_markdown() {
        "| `clamp_force` | N | fe with the clamp node set (reaction along the clamp direction) |\n"
        "| `clamp_strain` | - | fe geogrid with the clamp node set (clamp displacement / fe.geogrid.length) |\n"
        "| `clamp_force_per_width` | N/m | fe geogrid with the clamp node set (clamp force / fe.geogrid.width) |\n"
-       "| `set_<name>_force_x`, `_y`, `_z` | N | fe, for every fixed and prescribed set (reaction) |\n";
+       "| `set_<name>_force_x`, `_y`, `_z` | N | fe, for every fixed and prescribed set (reaction) |\n"
+       "\n## Run summary\n\n"
+       "Printed at the end of a run, written by `--summary FILE.json` and as attributes of the output's\n"
+       "`/summary` group:\n\n"
+       "| JSON key | HDF5 `/summary` | unit | meaning |\n|---|---|---|---|\n"
+       "| `wall_seconds`, `cpu_seconds` | same | s | run time (a resumed run: its own part) |\n"
+       "| `particles`, `elements` | same | - | spheres and FE elements of the scene |\n"
+       "| `de_steps`, `fe_steps` | same | - | steps taken |\n"
+       "| `stages` | `stages` (a count; per stage: `/stages`) | - | name, converged, steps, end_time, reason of each stage |\n"
+       "| `converged` | same (0/1) | - | every stage converged |\n"
+       "| `ultimate_bearing_capacity` | `bearing_capacity*` (footing cases only) | | ultimate bearing capacity q_u "
+       "(docs/bearing_capacity.md); null / NaN when the curve shows no failure or the case has no footing |\n"
+       "| `.pressure` | `bearing_capacity` | Pa | q_u: the peak (displacement control) or the largest pressure held "
+       "before the first increment not carried (pressure control) |\n"
+       "| `.settlement` | `bearing_capacity_settlement` | m | footing settlement at q_u |\n"
+       "| `.stage` | `bearing_capacity_stage` (index, −1: none) | - | stage of q_u |\n"
+       "| `.criterion` | `bearing_capacity_criterion` | - | `peak` or `runaway` (HDF5 also `none`, `not recorded`) |\n"
+       "| `.failed_stage`, `.failed_pressure` | `bearing_capacity_failed_stage`, `_failed_pressure` | -, Pa | "
+       "runaway: the first increment not carried and its target (q_u lies below it) |\n"
+       "| `errors` | `errors/<reference>` | | error against each reference curve (docs/regression.md) |\n";
   return o.str();
 }
 

@@ -319,6 +319,18 @@ void Hdf5Writer::write_summary(const RunSummary& s) {
   detail::write_attribute(g.get(), "fe_steps", s.fe_steps);
   detail::write_attribute(g.get(), "stages", static_cast<long>(s.stages));
   detail::write_attribute(g.get(), "converged", static_cast<long>(s.converged ? 1 : 0));
+  if (s.footing) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::optional<scene::BearingCapacity>& b = s.bearing_capacity;
+    const bool runaway = b && b->criterion == scene::BearingCapacity::Criterion::kRunaway;
+    detail::write_attribute(g.get(), "bearing_capacity", b ? b->pressure : nan);
+    detail::write_attribute(g.get(), "bearing_capacity_settlement", b && b->stage >= 0 ? b->settlement : nan);
+    detail::write_attribute(g.get(), "bearing_capacity_stage", static_cast<long>(b ? b->stage : -1));
+    detail::write_attribute(g.get(), "bearing_capacity_failed_pressure", runaway ? b->failed_pressure : nan);
+    detail::write_attribute(g.get(), "bearing_capacity_failed_stage", static_cast<long>(runaway ? b->failed_stage : -1));
+    detail::write_attribute(g.get(), "bearing_capacity_criterion",
+                            std::string(b ? scene::criterion_name(b->criterion) : s.footing_curve_recorded ? "none" : "not recorded"));
+  }
   H5Handle errors = detail::create_group(g.get(), "errors");
   for (const scene::ReferenceError& e : s.errors) {
     H5Handle r = detail::create_group(errors.get(), e.name);

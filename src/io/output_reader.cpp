@@ -90,6 +90,19 @@ double OutputFile::summary(const std::string& name) const {
   return integer ? static_cast<double>(detail::read_long_attribute(g.get(), name)) : detail::read_double_attribute(g.get(), name);
 }
 
+std::string OutputFile::summary_text(const std::string& name) const {
+  if (!has_summary()) throw InputError(path_ + ": the run has no summary (it did not finish)");
+  H5Handle g = detail::open_group(impl_->file.get(), "summary");
+  if (H5Aexists(g.get(), name.c_str()) <= 0) throw InputError(path_ + ": /summary has no attribute '" + name + "'");
+  return detail::read_string_attribute(g.get(), name);
+}
+
+bool OutputFile::has_summary_attribute(const std::string& name) const {
+  if (!has_summary()) return false;
+  H5Handle g = detail::open_group(impl_->file.get(), "summary");
+  return H5Aexists(g.get(), name.c_str()) > 0;
+}
+
 std::vector<std::size_t> stage_end_rows(const std::vector<double>& stage) {
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < stage.size(); ++i)

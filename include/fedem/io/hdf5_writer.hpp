@@ -16,14 +16,21 @@
 ///   /profiles/<name>/stage_NNN  s (K [m]), position (K×3 reference [m]), displacement (K×3 [m])
 ///   /summary               attributes wall_seconds, cpu_seconds, particles, elements, de_steps,
 ///                          fe_steps, stages, converged; errors/<reference> with attributes
-///                          rms_abs, max_abs, rms_rel, max_rel, points
+///                          rms_abs, max_abs, rms_rel, max_rel, points; footing cases also
+///                          bearing_capacity [Pa], bearing_capacity_settlement [m],
+///                          bearing_capacity_stage, bearing_capacity_failed_pressure [Pa],
+///                          bearing_capacity_failed_stage (NaN / −1 where they do not apply, all
+///                          NaN when the curve shows no failure) and bearing_capacity_criterion
+///                          ("peak", "runaway", "none", "not recorded"; docs/bearing_capacity.md)
 ///
 /// Every record is flushed to disk, so a killed run keeps what was written. The XDMF companion
 /// (same name, .xmf) is rewritten after every snapshot.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fedem/scene/bearing_capacity.hpp"
 #include "fedem/scene/reference_error.hpp"
 #include "fedem/scene/stage_runner.hpp"
 
@@ -40,6 +47,11 @@ struct RunSummary {
   int stages = 0;
   bool converged = false;
   std::vector<scene::ReferenceError> errors;
+  /// Footing cases: whether the curve was recorded (footing_pressure, footing_settlement and
+  /// stage series), and its ultimate bearing capacity, absent when the curve shows no failure.
+  bool footing = false;
+  bool footing_curve_recorded = false;
+  std::optional<scene::BearingCapacity> bearing_capacity;
 };
 
 class Hdf5Writer final : public scene::Recorder {

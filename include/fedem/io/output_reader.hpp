@@ -53,6 +53,10 @@ class OutputFile {
   /// Numeric attribute of /summary (wall_seconds, cpu_seconds, particles, elements, de_steps,
   /// fe_steps, stages, converged); throws InputError if the run has no summary.
   [[nodiscard]] double summary(const std::string& name) const;
+  /// String attribute of /summary (bearing_capacity_criterion); throws InputError if absent.
+  [[nodiscard]] std::string summary_text(const std::string& name) const;
+  /// True if the run's /summary has the attribute (the bearing_capacity* ones: footing cases).
+  [[nodiscard]] bool has_summary_attribute(const std::string& name) const;
 
  private:
   struct Impl;

@@ -162,6 +162,9 @@ struct FootingSpec {
   /// (§4.1: the footing "initially placed at the surface of the soil layer"), so that its
   /// settlement is counted from first contact.
   bool place_on_surface = false;
+  /// Displacement control: the fall after the peak of the pressure–settlement curve, as a
+  /// fraction of the peak, that makes it the ultimate bearing capacity (bearing_capacity.hpp).
+  double peak_drop = 0.05;
 };
 
 /// A wall's control for one stage (`stages[].walls[]`).
