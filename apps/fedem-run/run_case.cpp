@@ -305,16 +305,17 @@ int run_case_main(int argc, char** argv) {
                   << " stages, memory estimate " << std::setprecision(3) << scene::estimate_memory_bytes(c) / 1e6 << " MB\n";
       return kExitOk;
     }
-    io::read_sample_data(c);
+    // A resumed run builds its scene from the checkpoint: the sample is neither read nor prepared.
+    std::optional<io::Checkpoint> saved;
+    if (resume) saved = io::read_checkpoint(checkpoint, c);
+    else io::read_sample_data(c);
     const int n_threads = threads >= 0 ? threads : c.run.threads;
     if (n_threads > 0) set_thread_count(n_threads);
-    scene::Scene scene(c);
+    const std::unique_ptr<scene::Scene> built = saved ? io::resume_scene(c, *saved) : std::make_unique<scene::Scene>(c);
+    scene::Scene& scene = *built;
 
-    std::optional<io::Checkpoint> saved;
     std::unique_ptr<io::Hdf5Writer> writer;
     if (resume) {
-      saved = io::read_checkpoint(checkpoint, c);
-      io::restore_checkpoint(scene, *saved);
       writer = io::Hdf5Writer::reopen(output, scene.series(), saved->runner.records,
                                       static_cast<int>(saved->runner.results.size()));
     } else {
@@ -327,7 +328,10 @@ int run_case_main(int argc, char** argv) {
       if (!quiet)
         std::cout << "sample: " << (prep->method == scene::PackingMethod::kPack ? "packed" : "deposited") << ", porosity "
                   << prep->porosity << ", " << prep->steps << " DE steps"
-                  << (prep->converged ? "" : ", NOT converged: " + prep->message) << std::endl;
+                  << (prep->converged ? "" : ", NOT converged: " + prep->message)
+                  << (scene.sample_restored() ? " (restored from the checkpoint, not prepared again)" : "") << std::endl;
+    } else if (scene.sample_restored() && !quiet) {
+      std::cout << "sample: " << scene.de().particles().size() << " spheres restored from the checkpoint" << std::endl;
     }
     scene::StageRunner runner(scene, *writer, saved ? saved->runner : scene::RunnerState{});
     const bool terminal = isatty(STDERR_FILENO) != 0;

@@ -431,6 +431,45 @@ scene::RunnerState get_runner(hid_t f) {
   return r;
 }
 
+void put_sample_setup(hid_t f, const scene::SampleSetup& s) {
+  H5Handle g = detail::create_group(f, "sample_setup");
+  put_vec3s(g.get(), "initial_positions", s.initial_positions);
+  detail::write_attribute(g.get(), "cleared", static_cast<long>(s.cleared));
+  detail::write_attribute(g.get(), "prepared", static_cast<long>(s.preparation.has_value()));
+  if (const auto& r = s.preparation) {
+    detail::write_attribute(g.get(), "method", static_cast<long>(r->method));
+    detail::write_attribute(g.get(), "porosity", r->porosity);
+    detail::write_attribute(g.get(), "surface", r->surface);
+    detail::write_attribute(g.get(), "unbalanced_force", r->unbalanced_force_ratio);
+    detail::write_attribute(g.get(), "steps", r->steps);
+    detail::write_attribute(g.get(), "levelled", r->levelled);
+    detail::write_attribute(g.get(), "converged", static_cast<long>(r->converged));
+    detail::write_attribute(g.get(), "message", r->message);
+  }
+}
+
+scene::SampleSetup get_sample_setup(hid_t f, const std::string& path) {
+  if (H5Lexists(f, "sample_setup", H5P_DEFAULT) <= 0)
+    throw InputError(path + ": the checkpoint has no sample set-up (written by an older fedem-run: run the case again)");
+  H5Handle g = detail::open_group(f, "sample_setup");
+  scene::SampleSetup s;
+  s.initial_positions = get_vec3s(g.get(), "initial_positions");
+  s.cleared = static_cast<Index>(detail::read_long_attribute(g.get(), "cleared"));
+  if (detail::read_long_attribute(g.get(), "prepared") != 0) {
+    scene::SamplePreparationReport r;
+    r.method = static_cast<scene::PackingMethod>(detail::read_long_attribute(g.get(), "method"));
+    r.porosity = detail::read_double_attribute(g.get(), "porosity");
+    r.surface = detail::read_double_attribute(g.get(), "surface");
+    r.unbalanced_force_ratio = detail::read_double_attribute(g.get(), "unbalanced_force");
+    r.steps = detail::read_long_attribute(g.get(), "steps");
+    r.levelled = detail::read_long_attribute(g.get(), "levelled");
+    r.converged = detail::read_long_attribute(g.get(), "converged") != 0;
+    r.message = detail::read_string_attribute(g.get(), "message");
+    s.preparation = r;
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string checkpoint_path(const std::string& output_path) { return output_path + ".checkpoint"; }
@@ -443,6 +482,7 @@ Checkpoint make_checkpoint(const scene::Scene& scene, const scene::RunnerState& 
   if (scene.has_fe()) c.fe = scene.fe().save_state();
   if (scene.has_facets()) c.coupled = scene.coupled().save_state();
   c.protocol = scene.protocol_state();
+  if (scene.has_de()) c.sample = scene.sample_setup();
   return c;
 }
 
@@ -456,6 +496,16 @@ void restore_checkpoint(scene::Scene& scene, const Checkpoint& c) {
   if (c.fe) scene.fe().restore_state(*c.fe);
   if (c.coupled) scene.coupled().restore_state(*c.coupled);  // after both solvers: it reads their states
   scene.restore_protocol_state(c.protocol);
+}
+
+std::unique_ptr<scene::Scene> resume_scene(const scene::CaseDescription& description, const Checkpoint& c) {
+  if (c.case_effective != description.effective)
+    throw InputError(description.source + ": the case differs from the one the checkpoint was written for");
+  if (description.sample.has_value() != c.de.has_value()) throw InputError("checkpoint: its solvers do not match the case");
+  auto scene = c.de ? std::make_unique<scene::Scene>(description, c.de->particles, c.sample)
+                    : std::make_unique<scene::Scene>(description);
+  restore_checkpoint(*scene, c);
+  return scene;
 }
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
@@ -472,7 +522,10 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     detail::write_attribute(f.get(), "triaxial_height", c.protocol.triaxial.height);
     detail::write_attribute(f.get(), "triaxial_volume", c.protocol.triaxial.volume);
     detail::write_attribute(f.get(), "shear_reference", c.protocol.shear_reference);
-    if (c.de) put_de(f.get(), *c.de);
+    if (c.de) {
+      put_de(f.get(), *c.de);
+      put_sample_setup(f.get(), c.sample);
+    }
     if (c.fe) put_fe(f.get(), *c.fe);
     if (c.coupled) put_coupled(f.get(), *c.coupled);
   }
@@ -503,6 +556,7 @@ Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription
       std::vector<std::string> names;
       for (const scene::WallSpec& w : description.walls) names.push_back(w.wall.name);
       c.de = get_de(f.get(), names);
+      c.sample = get_sample_setup(f.get(), path);
     }
   } catch (const InputError&) {
     throw;

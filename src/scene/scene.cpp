@@ -116,17 +116,35 @@ void place_on_surface(de::Wall& w, const de::ParticleSet& p, const std::string& 
 
 }  // namespace
 
-Scene::Scene(const CaseDescription& c) : c_(&c) {
-  if (c.sample) build_de();
+Scene::Scene(const CaseDescription& c) : c_(&c) { build(nullptr, nullptr); }
+
+Scene::Scene(const CaseDescription& c, const de::ParticleSet& particles, const SampleSetup& setup) : c_(&c) {
+  if (!c.sample) throw InputError(c.source + ": restoring spheres into a case without a sample");
+  if (setup.initial_positions.size() != particles.position.size())
+    throw InputError(c.source + ": the sample set-up does not fit the restored spheres (" +
+                     std::to_string(setup.initial_positions.size()) + " initial positions, " +
+                     std::to_string(particles.position.size()) + " spheres)");
+  build(&particles, &setup);
+}
+
+void Scene::build(const de::ParticleSet* restored, const SampleSetup* setup) {
+  const CaseDescription& c = *c_;
+  if (setup != nullptr) {
+    preparation_ = setup->preparation;
+    cleared_ = setup->cleared;
+    sample_restored_ = true;
+  }
+  if (c.sample) build_de(restored);
   if (c.mesh) build_fe();
   // Coupled: the spheres that sit where the structure is are removed (not those of a split
   // deposit, levelled below each grid and rained onto its upper face: they touch a face at most
-  // by a contact's overlap, which is a contact), then the coupled solver initialises the DE
-  // solver, builds the facets and chooses both steps.
+  // by a contact's overlap, which is a contact; nor restored ones, cleared by the set-up that
+  // saved them), then the coupled solver initialises the DE solver, builds the facets and
+  // chooses both steps.
   const CouplingSpec::Placement placement = c.coupling ? c.coupling->sample_placement : CouplingSpec::Placement::kKeep;
   const bool split_deposit = placement == CouplingSpec::Placement::kSplit && preparation_.has_value() &&
                              preparation_->method == PackingMethod::kDeposit;
-  if (de_ && fe_ && placement != CouplingSpec::Placement::kKeep && !split_deposit)
+  if (de_ && fe_ && placement != CouplingSpec::Placement::kKeep && !split_deposit && restored == nullptr)
     cleared_ = remove_spheres_overlapping(c.mesh->mesh, de_->materials(), de_->particles());
   if (de_ && fe_) {
     const de::Material& m = *c.materials.interface;
@@ -144,7 +162,7 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
     de_->initialize();
   }
   if (de_) {
-    initial_positions_ = de_->particles().position;
+    initial_positions_ = setup != nullptr ? setup->initial_positions : de_->particles().position;
     if (triaxial_) triaxial_->set_reference(de_->walls());
     if (c.direct_shear) {
       shear_box_.emplace(*c.direct_shear);
@@ -154,7 +172,7 @@ Scene::Scene(const CaseDescription& c) : c_(&c) {
   build_columns();
 }
 
-void Scene::build_de() {
+void Scene::build_de(const de::ParticleSet* restored) {
   const CaseDescription& c = *c_;
   de::SolverSettings s;
   s.gravity = c.run.gravity;
@@ -179,7 +197,13 @@ void Scene::build_de() {
   }
   const SampleSpec& sample = *c.sample;
   const bool dense = sample.source == SampleSource::kGenerate && sample.generate->method != PackingMethod::kLattice;
-  if (dense && c.coupling && c.coupling->sample_placement == CouplingSpec::Placement::kSplit) {
+  if (restored != nullptr) {
+    // A resumed run: the checkpoint's spheres (ids, materials, state), no preparation.
+    for (int m : restored->material)
+      if (m < 0 || m >= de_->materials().size())
+        throw InputError(c.source + ": a restored sphere's material is not in the case");
+    de_->particles() = *restored;
+  } else if (dense && c.coupling && c.coupling->sample_placement == CouplingSpec::Placement::kSplit) {
     // The sand is placed around the grid as in the test: each slab of the box between the mesh
     // layers' z ranges is prepared on its own, the layer faces acting as smooth walls.
     const std::vector<SampleGeneration> parts = split_around_layers(*sample.generate, mesh_layer_z_ranges(c));
@@ -215,7 +239,8 @@ void Scene::build_de() {
     for (std::size_t i = 0; i < sample.radii.size(); ++i)
       de_->particles().add(sample.positions[i], sample.radii[i], particle, de_->materials());
   }
-  for (Index i = 0; i < de_->particles().size(); ++i) de_->particles().id[static_cast<std::size_t>(i)] = i;
+  if (restored == nullptr)
+    for (Index i = 0; i < de_->particles().size(); ++i) de_->particles().id[static_cast<std::size_t>(i)] = i;
   if (c.triaxial) {
     triaxial_.emplace(*c.triaxial);
     triaxial_->update_areas(de_->walls());

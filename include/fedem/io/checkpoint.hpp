@@ -5,6 +5,7 @@
 /// identically to an uninterrupted run. A coupled run is saved between two FE steps. Stored as HDF5 next to the output (OUT.h5.checkpoint),
 /// written through a temporary file and a rename; the case it belongs to is stored with it and
 /// must match on resume.
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,7 @@ struct Checkpoint {
   std::optional<fe::RelaxationState> fe;
   std::optional<coupling::CoupledState> coupled;  ///< coupled scenes with facets only
   scene::Scene::ProtocolState protocol;
+  scene::SampleSetup sample;  ///< what the set-up made of the sample (scenes with a sample)
 };
 
 /// Checkpoint file of an output file.
@@ -31,6 +33,10 @@ std::string checkpoint_path(const std::string& output_path);
 Checkpoint make_checkpoint(const scene::Scene& scene, const scene::RunnerState& runner);
 /// Restore the solvers of `scene` (built from the same case) from `c`.
 void restore_checkpoint(scene::Scene& scene, const Checkpoint& c);
+/// The scene of a resumed run of `description` (which must outlive it), built from the
+/// checkpoint: its spheres and sample set-up instead of a sample preparation (or a sample file
+/// read), then restored. Throws InputError if the case differs from the checkpoint's.
+std::unique_ptr<scene::Scene> resume_scene(const scene::CaseDescription& description, const Checkpoint& c);
 
 void write_checkpoint(const std::string& path, const Checkpoint& c);
 /// Read the checkpoint of a run of `description`. Throws InputError if the file is missing or malformed.

@@ -17,11 +17,24 @@
 
 namespace fedem::scene {
 
+/// What a scene's set-up made of its sample besides the spheres themselves (checkpoints): a
+/// resumed run's scene takes it from the checkpoint instead of preparing its sample again.
+struct SampleSetup {
+  std::vector<Vec3> initial_positions;                 ///< sphere positions after set-up (displacement reference) [m]
+  std::optional<SamplePreparationReport> preparation;  ///< a packed or deposited sample's preparation
+  Index cleared = 0;                                   ///< spheres removed where the mesh is
+};
+
 class Scene {
  public:
   /// Build the solvers (loads a text sample, generates one, constrains node sets). Throws
   /// InputError for a sample or mesh that the solvers refuse.
   explicit Scene(const CaseDescription& description);
+  /// Build the solvers of a resumed run: the spheres are `particles` (a checkpoint's), the sample
+  /// is neither prepared, read nor cleared again, and `setup` is what the interrupted run's
+  /// set-up recorded. The solver states are restored afterwards (fedem::io::resume_scene).
+  /// Throws InputError if `setup` does not fit `particles` or the case has no sample.
+  Scene(const CaseDescription& description, const de::ParticleSet& particles, const SampleSetup& setup);
 
   [[nodiscard]] bool has_de() const { return de_ != nullptr; }
   [[nodiscard]] bool has_fe() const { return fe_ != nullptr; }
@@ -39,6 +52,10 @@ class Scene {
   [[nodiscard]] const CaseDescription& description() const { return *c_; }
   /// How a packed or deposited sample's preparation ended (absent for other samples).
   [[nodiscard]] const std::optional<SamplePreparationReport>& sample_preparation() const { return preparation_; }
+  /// What the set-up made of the sample (checkpoints).
+  [[nodiscard]] SampleSetup sample_setup() const { return {initial_positions_, preparation_, cleared_}; }
+  /// True if the spheres came from a checkpoint (no sample preparation in this process).
+  [[nodiscard]] bool sample_restored() const { return sample_restored_; }
 
   /// Apply a stage's boundary actions (wall controls, clamp and prescribed motions).
   void start_stage(const StageSpec& stage);
@@ -111,7 +128,8 @@ class Scene {
     int index = 0;      // wall or constraint group
     int component = 0;  // x, y, z of a set force
   };
-  void build_de();
+  void build(const de::ParticleSet* restored, const SampleSetup* setup);
+  void build_de(const de::ParticleSet* restored);
   void build_fe();
   void build_columns();
   [[nodiscard]] double layer_deflection(int layer) const;
@@ -123,6 +141,7 @@ class Scene {
   std::unique_ptr<fe::RelaxationSolver> fe_;
   std::unique_ptr<coupling::CoupledSolver> coupled_;
   Index cleared_ = 0;
+  bool sample_restored_ = false;
   bool footing_moving_ = false;  // a footing velocity stage has not reached its settlement yet
   double footing_target_ = 0.0;  // settlement at which it stops [m]
   std::vector<std::vector<Index>> layer_elements_;  // elements of each geogrid layer

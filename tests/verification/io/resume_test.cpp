@@ -1,10 +1,14 @@
 // Interrupt and resume: a run stopped between two steps (the SIGINT path: checkpoint, exit 130)
 // and continued with --resume writes an output whose every dataset is bitwise identical to an
 // uninterrupted run's (the summary's timings excepted), for DE-only, FE-only and coupled cases.
+// The resumed run builds its scene from the checkpoint: it neither reads its sample file nor
+// prepares (deposits, packs) its sample again.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -62,9 +66,13 @@ std::map<std::string, std::string> datasets(const std::string& file, const std::
 }
 
 /// Run uninterrupted and interrupted-at-`step` + resumed; compare everything bitwise.
-/// `files`: further files the case reads (name, text).
+/// `files`: further files the case reads (name, text). `before_resume` runs between the
+/// interrupted run and the resume; with `resumed_output`, the resume is not quiet and its screen
+/// output is stored there.
 void expect_resume_identical(const std::string& case_text, long step, const std::string& extra = "",
-                             const std::vector<std::pair<std::string, std::string>>& files = {}) {
+                             const std::vector<std::pair<std::string, std::string>>& files = {},
+                             const std::function<void(const ScratchDir&)>& before_resume = {},
+                             std::string* resumed_output = nullptr) {
   ScratchDir dir;
   write_file(dir.file("case.yaml"), case_text);
   for (const auto& [name, text] : files) write_file(dir.file(name), text);
@@ -75,8 +83,11 @@ void expect_resume_identical(const std::string& case_text, long step, const std:
   ASSERT_TRUE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));
   // Without --resume the interrupted output is protected like any other.
   EXPECT_EQ(run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q").status, 2);
-  const auto resumed = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q --resume " + extra);
+  if (before_resume) before_resume(dir);
+  const auto resumed = run_fedem(dir.path().string(), std::string("case.yaml -o cut.h5 ") + (resumed_output ? "" : "-q ") +
+                                                          "--resume " + extra);
   ASSERT_EQ(resumed.status, 0) << resumed.output;
+  if (resumed_output) *resumed_output = resumed.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));  // removed once finished
   for (const char* group : {"/series", "/stages", "/snapshots"}) {
     const auto a = datasets(dir.file("full.h5"), group), b = datasets(dir.file("cut.h5"), group);
@@ -87,7 +98,9 @@ void expect_resume_identical(const std::string& case_text, long step, const std:
       EXPECT_TRUE(bytes == b.at(name)) << name << " differs after resume";
     }
   }
-  // The resumed case must be the same case.
+  // The resumed case must be the same case (its files as written first: `before_resume` may
+  // have changed them).
+  for (const auto& [name, text] : files) write_file(dir.file(name), text);
   EXPECT_EQ(run_fedem(dir.path().string(), "case.yaml -o full.h5 -q --overwrite --test-interrupt-at-step 10 " + extra).status, 130);
   const auto other = run_fedem(dir.path().string(), "case.yaml -o full.h5 -q --resume --set run.local_damping=0.3 " + extra);
   EXPECT_EQ(other.status, 2) << other.output;
@@ -157,6 +170,51 @@ TEST(Resume, CoupledCaseInterruptedWhileTheGridSlidesUnderTheSpheres) {
   // sliding sphere-facet contacts; the checkpoint holds their histories and the broad phase.
   expect_resume_identical(fedem::test::small_coupled_case("sample.txt"), 1300, "",
                           {{"sample.txt", fedem::test::small_coupled_sample()}});
+}
+
+TEST(Resume, CoupledCaseResumesWithoutReadingItsSampleFile) {
+  // Between the interrupt and the resume the sample file is spoiled (as many lines, none a
+  // sphere): a run that read it would stop on bad input (checked below); the resume, which takes
+  // its spheres from the checkpoint, must not notice.
+  const std::string sample = fedem::test::small_coupled_sample();
+  std::string spoiled;
+  for (auto k = std::count(sample.begin(), sample.end(), '\n'); k > 0; --k) spoiled += "not a sphere\n";
+  const auto spoil = [&](const ScratchDir& dir) {
+    write_file(dir.file("sample.txt"), spoiled);
+    const auto fresh = run_fedem(dir.path().string(), "case.yaml -o fresh.h5 -q");
+    EXPECT_EQ(fresh.status, 2) << "a run reading the spoiled sample file did not fail: " << fresh.output;
+  };
+  expect_resume_identical(fedem::test::small_coupled_case("sample.txt"), 1300, "",
+                          {{"sample.txt", fedem::test::small_coupled_sample()}}, spoil);
+}
+
+TEST(Resume, DepositedSampleIsRestoredNotDepositedAgain) {
+  // A one-layer deposit of the footing sand (Table 2, 10.2 mm spheres; ~60 spheres) settles,
+  // then a servo lid presses it; the cut at step 2500 is inside the press stage. The resumed
+  // run must say that its sample came from the checkpoint, and match the uninterrupted run
+  // bitwise (snapshot displacements included: their reference is the set-up's positions,
+  // which the checkpoint carries).
+  const std::string deposit_case =
+      "run: {threads: 1}\n"
+      "materials:\n"
+      "  particle: {young_modulus: 3.8e7, stiffness_ratio: 0.25, friction_angle: 34.216, rolling_stiffness: 0.01,\n"
+      "             rolling_limit: 0.1, density: 2650}\n"
+      "  wall: {young_modulus: 3.8e7}\n"
+      "sample:\n"
+      "  source: generate\n"
+      "  generate: {method: deposit, box_min: [0, 0, 0], box_max: [0.05, 0.05, 0.2], distribution: normal,\n"
+      "             mean_radius: 5.1e-3, radius_spread: 1.0e-3, seed: 2, deposit: {layers: 1, layer_thickness: 0.025}}\n"
+      "box: {min: [0, 0, 0], max: [0.05, 0.05, 0.06]}\n"
+      "stages:\n"
+      "  - {name: settle, limits: {max_steps: 2000}, check_every: 500}\n"
+      "  - name: press\n"
+      "    walls: [{wall: z_max, control: servo, stress: 5000}]\n"
+      "    limits: {max_steps: 3000}\n"
+      "    check_every: 500\n"
+      "outputs: {every_steps: 250}\n";
+  std::string resumed;
+  expect_resume_identical(deposit_case, 2500, "", {}, {}, &resumed);
+  EXPECT_NE(resumed.find("(restored from the checkpoint, not prepared again)"), std::string::npos) << resumed;
 }
 
 }  // namespace
