@@ -448,9 +448,8 @@ void put_sample_setup(hid_t f, const scene::SampleSetup& s) {
   }
 }
 
-scene::SampleSetup get_sample_setup(hid_t f, const std::string& path) {
-  if (H5Lexists(f, "sample_setup", H5P_DEFAULT) <= 0)
-    throw InputError(path + ": the checkpoint has no sample set-up (written by an older fedem-run: run the case again)");
+std::optional<scene::SampleSetup> get_sample_setup(hid_t f) {
+  if (H5Lexists(f, "sample_setup", H5P_DEFAULT) <= 0) return std::nullopt;
   H5Handle g = detail::open_group(f, "sample_setup");
   scene::SampleSetup s;
   s.initial_positions = get_vec3s(g.get(), "initial_positions");
@@ -502,7 +501,9 @@ std::unique_ptr<scene::Scene> resume_scene(const scene::CaseDescription& descrip
   if (c.case_effective != description.effective)
     throw InputError(description.source + ": the case differs from the one the checkpoint was written for");
   if (description.sample.has_value() != c.de.has_value()) throw InputError("checkpoint: its solvers do not match the case");
-  auto scene = c.de ? std::make_unique<scene::Scene>(description, c.de->particles, c.sample)
+  if (c.de && !c.sample)
+    throw InputError("checkpoint: it has no sample set-up (written by an older fedem-run): run the case again");
+  auto scene = c.de ? std::make_unique<scene::Scene>(description, c.de->particles, *c.sample)
                     : std::make_unique<scene::Scene>(description);
   restore_checkpoint(*scene, c);
   return scene;
@@ -524,7 +525,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     detail::write_attribute(f.get(), "shear_reference", c.protocol.shear_reference);
     if (c.de) {
       put_de(f.get(), *c.de);
-      put_sample_setup(f.get(), c.sample);
+      if (c.sample) put_sample_setup(f.get(), *c.sample);
     }
     if (c.fe) put_fe(f.get(), *c.fe);
     if (c.coupled) put_coupled(f.get(), *c.coupled);
@@ -556,7 +557,7 @@ Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription
       std::vector<std::string> names;
       for (const scene::WallSpec& w : description.walls) names.push_back(w.wall.name);
       c.de = get_de(f.get(), names);
-      c.sample = get_sample_setup(f.get(), path);
+      c.sample = get_sample_setup(f.get());
     }
   } catch (const InputError&) {
     throw;

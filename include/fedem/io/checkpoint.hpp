@@ -23,7 +23,9 @@ struct Checkpoint {
   std::optional<fe::RelaxationState> fe;
   std::optional<coupling::CoupledState> coupled;  ///< coupled scenes with facets only
   scene::Scene::ProtocolState protocol;
-  scene::SampleSetup sample;  ///< what the set-up made of the sample (scenes with a sample)
+  /// What the set-up made of the sample (scenes with a sample; absent in a checkpoint written
+  /// before fedem-run kept it: restore_checkpoint accepts it, resume_scene does not).
+  std::optional<scene::SampleSetup> sample;
 };
 
 /// Checkpoint file of an output file.
