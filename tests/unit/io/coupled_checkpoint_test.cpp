@@ -217,4 +217,34 @@ TEST(CoupledCheckpointFile, RefusesAStateThatDoesNotFitTheScene) {
   }
 }
 
+// The checkpoint carries the sample set-up (initial positions: the snapshots' displacement
+// reference), so that a resumed scene is built from it without preparing its sample; one
+// without it (written before it was kept) still restores into a built scene, but
+// io::resume_scene refuses it rather than guess the reference.
+TEST(CoupledCheckpoint, SampleSetupBuildsTheResumedSceneAndIsRequiredByIt) {
+  CoupledCase cc;
+  scene::Scene s(cc.description);
+  MemoryRecorder rec;
+  scene::StageRunner runner(s, rec);
+  ASSERT_EQ(runner.run(nullptr, {}, 300), scene::StageRunner::Outcome::kInterrupted);
+  fedem::io::Checkpoint cp = fedem::io::make_checkpoint(s, runner.state());
+  ASSERT_TRUE(cp.sample.has_value());
+  fedem::io::write_checkpoint(cc.file("with.h5"), cp);
+  const auto resumed = fedem::io::resume_scene(cc.description, fedem::io::read_checkpoint(cc.file("with.h5"), cc.description));
+  EXPECT_TRUE(resumed->sample_restored());
+  ASSERT_EQ(resumed->initial_positions().size(), s.initial_positions().size());
+  for (std::size_t i = 0; i < s.initial_positions().size(); ++i)
+    EXPECT_TRUE(same_bits(resumed->initial_positions()[i], s.initial_positions()[i])) << "sphere " << i;
+  for (std::size_t i = 0; i < s.de().particles().position.size(); ++i)
+    EXPECT_TRUE(same_bits(resumed->de().particles().position[i], s.de().particles().position[i])) << "sphere " << i;
+
+  cp.sample.reset();
+  fedem::io::write_checkpoint(cc.file("without.h5"), cp);
+  const fedem::io::Checkpoint old = fedem::io::read_checkpoint(cc.file("without.h5"), cc.description);
+  EXPECT_FALSE(old.sample.has_value());
+  scene::Scene built(cc.description);
+  EXPECT_NO_THROW(fedem::io::restore_checkpoint(built, old));
+  EXPECT_THROW((void)fedem::io::resume_scene(cc.description, old), fedem::InputError);
+}
+
 }  // namespace
