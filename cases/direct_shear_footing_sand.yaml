@@ -13,8 +13,8 @@
 # middle of the ~0.2 m deep bed.
 #
 # Full case: a 300 × 300 mm box (about 30 mean diameters), 8 layers (~200 mm), 20 mm of shear
-# (6.7 % of L), ~17,000 spheres. The CI variant is cases/ci-pending/direct_shear_footing_sand.yaml (the
-# same test at half the size).
+# (6.7 % of L), ~17,000 spheres. The CI variant is cases/ci/direct_shear_footing_sand.yaml (the
+# same test at half the size; its measured peak, 37.5°, misses the paper's 41°: see there).
 #
 # Parameters the paper does not give, chosen here:
 #   η_r = 0.1              rolling friction coefficient (the project's value for both sands,
@@ -30,7 +30,10 @@
 #   shear speed 0.04 m/s   inertial number I ≈ 5e-4 for a ~10 d shear band (quasi-static, < 1e-3).
 #   top wall max_speed     0.5 m/s so it closes the ~0.2 m above the deposited bed in 0.4 s.
 #
-# Run time: not measured (~17,800 spheres).
+# Run time: not measured (~17,800 spheres). Estimate from the CI variant's cost (78.4 s CPU for
+# 2238 spheres × 264,967 DE steps: 1.3e-7 s per sphere-step, one thread): twice the layers
+# (~380,000 deposition steps), ~43,000 consolidation and ~53,000 shear steps at the same Δt,
+# so about 17,800 × 476,000 × 1.3e-7 s ≈ 19 min CPU on one thread.
 run:
   local_damping: 0.2             # Table 2
 materials:

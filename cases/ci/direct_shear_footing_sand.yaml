@@ -105,7 +105,9 @@ references:
   # this is a thin estimate of the scatter. Known flaw, as in the triaxial case: the consolidation
   # is recorded with shear_displacement 0 and φ between −5° and 0° (the servo lid still moving),
   # those records share x = 0 and the comparison takes the first bracketing segment, so the
-  # identical run scores rms_rel 0.038 (max_rel 0.39 at x = 0), not 0.
+  # identical run scores rms_rel 0.038 (max_rel 0.39 at x = 0), not 0. The CSV header's commit
+  # 91802aa is the pre-rebase hash of the commit that made fedem-run --resume skip the sample
+  # preparation (same code); the reference is bitwise the run measured below (made before it).
   - {name: ci_reference, file: reference/direct_shear_footing_sand.csv, x: shear_displacement,
      y: shear_friction_angle, tolerance: 0.10, tolerance_measure: rms_rel}
 #

@@ -162,4 +162,20 @@ TEST(TriaxialStatements, PeakFrictionAngleMatchesThePapersCalibration) {
   EXPECT_NEAR(peak, 29.9, 2.0) << "peak mobilised friction angle " << peak << "°";
 }
 
+// §4.1: the particle parameters of Table 2 were chosen so that a numerical direct shear test of
+// the footing sand gives the laboratory peak friction angle, 41° (D_r 70 %). fedem's CI direct
+// shear (cases/ci/direct_shear_footing_sand.yaml: a 150 mm box of 2238 deposited spheres at
+// 20× D50, σ_n = 50 kPa, η_r = 0.1) must reproduce it within 2°, the accuracy asked of the
+// triaxial calibration above. KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the measured
+// peak is 37.5° (34.8° with seed 2; figures and the rolling-limit sweep in the case file); the
+// parameters were not tuned to pass. Once the statement holds, CTest reports this test as
+// failed: drop WILL_FAIL.
+TEST(DirectShearStatements, PeakFrictionAngleMatchesThePapersCalibration) {
+  const OutputFile f(run_output("direct_shear_footing_sand"));
+  const std::vector<double> phi = f.series("shear_friction_angle").values;
+  ASSERT_FALSE(phi.empty());
+  const double peak = *std::max_element(phi.begin(), phi.end());
+  EXPECT_NEAR(peak, 41.0, 2.0) << "peak mobilised friction angle " << peak << "°";
+}
+
 }  // namespace
