@@ -7,9 +7,11 @@
 #   scripts/regenerate_reference.sh CASE.yaml
 #       remake every reference the case names that has a recipe (curves without one, e.g. those
 #       derived from the paper's figures or digitised by a user, are left alone and listed).
-#   scripts/regenerate_reference.sh --new REF.csv X Y [--points stage-ends|all] -- FEDEM_RUN_ARGS...
+#   scripts/regenerate_reference.sh --new REF.csv X Y [--points stage-ends|all] [--from-stage NAME] \
+#       -- FEDEM_RUN_ARGS...
 #       make a new reference: run fedem-run FEDEM_RUN_ARGS (a case path relative to the
-#       repository root and its --set options; no spaces inside an argument) and export X, Y.
+#       repository root and its --set options; no spaces inside an argument) and export X, Y
+#       (from the start of stage NAME on: the case's reference then says from_stage: NAME).
 #
 # The header records the case, resolution (elements, particles), command, commit, machine load
 # and run time (apps/fedem-reference). Build first (scripts/build.sh); FEDEM_BUILD (default build)
@@ -28,10 +30,12 @@ done
 commit="$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)"
 if ! git diff --quiet HEAD -- src include apps 2>/dev/null; then commit="$commit+changes"; fi
 
-# make REF X Y POINTS ARGS...: run, then export.
+# make REF X Y POINTS FROM_STAGE ARGS...: run, then export (FROM_STAGE "" = every stage).
 make_reference() {
-  local ref="$1" x="$2" y="$3" points="$4"
-  shift 4
+  local ref="$1" x="$2" y="$3" points="$4" from_stage="$5"
+  shift 5
+  local from=()
+  [[ -n "$from_stage" ]] && from=(--from-stage "$from_stage")
   local work
   work="$(mktemp -d)"
   local load
@@ -39,7 +43,7 @@ make_reference() {
   echo "regenerate_reference: $ref <- fedem-run $* (load $load)"
   OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}" OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}" \
     "$run" "$@" -o "$work/out.h5" --summary "$work/summary.json" --quiet
-  "$export_ref" "$work/out.h5" --x "$x" --y "$y" --points "$points" -o "$ref" --overwrite \
+  "$export_ref" "$work/out.h5" --x "$x" --y "$y" --points "$points" "${from[@]}" -o "$ref" --overwrite \
     --rerun "$*" --commit "$commit" --resolution "${RESOLUTION:-the case file with the --set overrides of the command}" \
     --note "machine load (1, 5, 15 min) at the start: $load; OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}; $(nproc --all) cores"
   rm -rf "$work"
@@ -51,10 +55,11 @@ make_reference() {
 header() { sed -n "s/^# $2: //p" "$1" | head -n 1; }
 
 from_recipe() {
-  local ref="$1" rerun x y points
+  local ref="$1" rerun x y points from_stage
   rerun="$(header "$ref" rerun)"
   x="$(header "$ref" x)"
   y="$(header "$ref" y)"
+  from_stage="$(header "$ref" "from stage")"
   points="$(sed -n 's/^# points: [0-9]* \(stage ends\|records\) .*/\1/p' "$ref" | head -n 1)"
   [[ "$points" == "records" ]] && points=all || points=stage-ends
   if [[ -z "$rerun" || -z "$x" || -z "$y" ]]; then
@@ -62,18 +67,21 @@ from_recipe() {
     return 1
   fi
   # shellcheck disable=SC2086  # the recipe is a word list by construction
-  make_reference "$ref" "$x" "$y" "$points" $rerun
+  make_reference "$ref" "$x" "$y" "$points" "$from_stage" $rerun
 }
 
 case "${1:-}" in
   --new)
     shift
-    [[ $# -ge 4 ]] || { echo "usage: $0 --new REF.csv X Y [--points P] -- FEDEM_RUN_ARGS..." >&2; exit 2; }
-    ref="$1" x="$2" y="$3" points=stage-ends
+    [[ $# -ge 4 ]] || { echo "usage: $0 --new REF.csv X Y [--points P] [--from-stage NAME] -- FEDEM_RUN_ARGS..." >&2; exit 2; }
+    ref="$1" x="$2" y="$3" points=stage-ends from_stage=""
     shift 3
-    if [[ "${1:-}" == "--points" ]]; then points="$2"; shift 2; fi
+    while [[ "${1:-}" == --points || "${1:-}" == --from-stage ]]; do
+      if [[ "$1" == --points ]]; then points="$2"; else from_stage="$2"; fi
+      shift 2
+    done
     [[ "${1:-}" == "--" ]] && shift
-    make_reference "$ref" "$x" "$y" "$points" "$@"
+    make_reference "$ref" "$x" "$y" "$points" "$from_stage" "$@"
     ;;
   *.csv)
     from_recipe "$1"

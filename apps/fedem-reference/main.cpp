@@ -10,6 +10,7 @@
 /// `--rerun` is the fedem-run command line (without the program name and without -o, --summary)
 /// that made OUT.h5; scripts/regenerate_reference.sh reads it back to remake the file.
 #include <boost/program_options.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <exception>
@@ -69,6 +70,7 @@ void write_header(std::ostream& o, const fedem::io::OutputFile& f, const fedem::
     << (f.summary("converged") != 0.0 ? " (all converged)" : " (NOT all converged)") << "\n";
   o << "# points: " << points << (stage_ends ? " stage ends" : " records") << " of " << records << " records\n"
     << "# x: " << x.name << "\n# y: " << y.name << "\n";
+  if (vm.count("from-stage")) o << "# from stage: " << vm["from-stage"].as<std::string>() << "\n";
   if (vm.count("note"))
     for (const std::string& n : vm["note"].as<std::vector<std::string>>()) o << "# note: " << n << "\n";
 }
@@ -89,6 +91,9 @@ int main(int argc, char** argv) {
       ("output,o", po::value<std::string>(&output), "CSV file to write")
       ("points", po::value<std::string>(&points)->default_value(points),
        "stage-ends: the converged stage-end records only; all: every record")
+      ("from-stage", po::value<std::string>(),
+       "export only the records from the start of this stage (name) on; the case's reference then needs "
+       "from_stage: NAME")
       ("rerun", po::value<std::string>(), "the fedem-run arguments that made the output (written as # command/# rerun)")
       ("commit", po::value<std::string>(), "source commit of the build that made the output")
       ("resolution", po::value<std::string>(), "what sets the run's resolution (free text)")
@@ -123,10 +128,18 @@ int main(int argc, char** argv) {
     if (!f.has_summary()) throw fedem::InputError(f.path() + ": the run did not finish (no summary); not a reference");
     const fedem::io::OutputSeries x = f.series(x_name), y = f.series(y_name);
     if (x.values.size() != y.values.size()) throw fedem::InputError(f.path() + ": series of different lengths");
-    std::vector<std::size_t> rows;
     const bool stage_ends = points == "stage-ends";
-    if (stage_ends) {
-      rows = fedem::io::stage_end_rows(f.series("stage").values);
+    int from_stage = 0;
+    if (vm.count("from-stage")) {
+      const std::string name = vm["from-stage"].as<std::string>();
+      const std::vector<std::string> names = f.stage_names();
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) throw fedem::InputError(f.path() + ": no finished stage named '" + name + "' (--from-stage)");
+      from_stage = static_cast<int>(it - names.begin());
+    }
+    std::vector<std::size_t> rows;
+    if (stage_ends || from_stage > 0) {
+      rows = fedem::io::reference_rows(f.series("stage").values, stage_ends, from_stage);
     } else {
       for (std::size_t i = 0; i < x.values.size(); ++i) rows.push_back(i);
     }

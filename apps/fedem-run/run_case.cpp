@@ -358,9 +358,9 @@ int run_case_main(int argc, char** argv) {
     s.converged = runner.all_converged();
     for (const scene::ReferenceSpec& r : c.references) {
       std::vector<double> x = writer->series(r.x), y = writer->series(r.y);
-      if (r.stage_ends_only) {  // the converged state of each stage: its last record
+      if (r.stage_ends_only || r.from_stage_index > 0) {  // stage ends: the converged state of each stage
         std::vector<double> xs, ys;
-        for (std::size_t row : io::stage_end_rows(writer->series("stage"))) {
+        for (std::size_t row : io::reference_rows(writer->series("stage"), r.stage_ends_only, r.from_stage_index)) {
           xs.push_back(x[row]);
           ys.push_back(y[row]);
         }

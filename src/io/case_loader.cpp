@@ -188,6 +188,8 @@ void validate_map(YAML::Node map, const std::string& pattern, const std::string&
       YAML::Node created(YAML::NodeType::Map);
       validate_map(created, std::string(k->path), join(path, name), rep);
       map[name] = created;
+    } else if (k->default_value.empty()) {
+      map[name] = std::string();  // an empty text default (YAML::Load("") would be null, read as "null")
     } else {
       map[name] = YAML::Load(std::string(k->default_value));
     }
@@ -759,10 +761,15 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       r.y = check_series(rf[i]["y"], p + ".y");
       read_reference(r, rf[i]["file"], p + ".file", rep);
       r.tolerance = rf[i]["tolerance"].as<double>();
+      const bool stage_recorded = c.outputs.series.empty() ||
+                                  std::find(c.outputs.series.begin(), c.outputs.series.end(), "stage") != c.outputs.series.end();
       r.stage_ends_only = rf[i]["model_points"].as<std::string>() == "stage_ends";
-      if (r.stage_ends_only && !c.outputs.series.empty() &&
-          std::find(c.outputs.series.begin(), c.outputs.series.end(), "stage") == c.outputs.series.end())
+      if (r.stage_ends_only && !stage_recorded)
         rep.fail(rf[i]["model_points"], p + ".model_points", "stage_ends needs the stage series in outputs.series");
+      r.from_stage = rf[i]["from_stage"].as<std::string>();
+      r.from_stage_index = stage_index(c, r.from_stage, rf[i]["from_stage"], p + ".from_stage", rep);
+      if (!r.from_stage.empty() && !stage_recorded)
+        rep.fail(rf[i]["from_stage"], p + ".from_stage", "from_stage needs the stage series in outputs.series");
       r.tolerance_measure = scene::tolerance_measure(rf[i]["tolerance_measure"].as<std::string>());
       c.references.push_back(std::move(r));
     }

@@ -308,6 +308,9 @@ std::vector<KeySpec> build_schema() {
                      "model records compared: all (interpolated along the recording, first bracketing segment) or "
                      "stage_ends (the converged state of each stage only: use it for curves held at each increment, "
                      "where all would take the first arrival at a held x); stage_ends needs the stage series"));
+  s.push_back(text("references[].from_stage", D, "",
+                   "compare only the records from the start of this stage on (a curve whose x restarts in a stage, e.g. "
+                   "the strain of a triaxial shear measured from triaxial.from_stage); \"\" = every stage"));
   s.push_back(choice("references[].tolerance_measure", D, "max_rel", "max_rel|rms_rel|max_abs|rms_abs",
                      "error measure the tolerance applies to (summary JSON: within_tolerance)"));
   return s;

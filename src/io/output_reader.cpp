@@ -78,6 +78,21 @@ long OutputFile::stage_count() const {
   return static_cast<long>(detail::size_of(d.get()));
 }
 
+std::vector<std::string> OutputFile::stage_names() const {
+  std::vector<std::string> names;
+  if (!detail::exists(impl_->file.get(), "/stages/name")) return names;
+  H5Handle d(detail::check(H5Dopen2(impl_->file.get(), "/stages/name", H5P_DEFAULT), "open /stages/name"));
+  const std::size_t n = detail::size_of(d.get());
+  if (n == 0) return names;
+  H5Handle type = detail::string_type();
+  std::vector<char*> text(n, nullptr);
+  detail::check_status(H5Dread(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), "read /stages/name");
+  for (char* t : text) names.emplace_back(t ? t : "");
+  H5Handle space(detail::check(H5Dget_space(d.get()), "dataspace of /stages/name"));
+  H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, text.data());
+  return names;
+}
+
 bool OutputFile::has_summary() const { return detail::exists(impl_->file.get(), "/summary"); }
 
 double OutputFile::summary(const std::string& name) const {
@@ -107,6 +122,19 @@ std::vector<std::size_t> stage_end_rows(const std::vector<double>& stage) {
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < stage.size(); ++i)
     if (i + 1 == stage.size() || stage[i + 1] != stage[i]) rows.push_back(i);
+  return rows;
+}
+
+std::vector<std::size_t> reference_rows(const std::vector<double>& stage, bool stage_ends_only, int from_stage) {
+  std::vector<std::size_t> rows;
+  if (stage_ends_only) {
+    rows = stage_end_rows(stage);
+  } else {
+    rows.resize(stage.size());
+    for (std::size_t i = 0; i < stage.size(); ++i) rows[i] = i;
+  }
+  if (from_stage > 0)
+    std::erase_if(rows, [&](std::size_t r) { return stage[r] < static_cast<double>(from_stage); });
   return rows;
 }
 

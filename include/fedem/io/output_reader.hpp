@@ -48,6 +48,8 @@ class OutputFile {
   [[nodiscard]] OutputProfile profile(const std::string& name, long stage) const;
   /// Number of finished stages in /stages.
   [[nodiscard]] long stage_count() const;
+  /// Names of the finished stages, in order (/stages/name).
+  [[nodiscard]] std::vector<std::string> stage_names() const;
   /// True if the run wrote its summary group (it finished).
   [[nodiscard]] bool has_summary() const;
   /// Numeric attribute of /summary (wall_seconds, cpu_seconds, particles, elements, de_steps,
@@ -67,5 +69,10 @@ class OutputFile {
 /// Rows of a recording that end a stage: row i where the stage index changes after it, and the
 /// last row (the runner records every stage end, fedem/scene/stage_runner.hpp).
 std::vector<std::size_t> stage_end_rows(const std::vector<double>& stage);
+
+/// Rows of a recording compared with a reference curve (references[].model_points and
+/// .from_stage): every row, or the stage-end rows only, of the stages from `from_stage`
+/// (0-based index) on.
+std::vector<std::size_t> reference_rows(const std::vector<double>& stage, bool stage_ends_only, int from_stage);
 
 }  // namespace fedem::io

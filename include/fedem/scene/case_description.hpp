@@ -266,6 +266,8 @@ struct ReferenceSpec {
   double tolerance = 0.0;  ///< largest allowed error (0: reported only); unit of y for the *_abs measures
   ToleranceMeasure tolerance_measure = ToleranceMeasure::kMaxRel;
   bool stage_ends_only = false;  ///< compare the stage-end records only (references[].model_points)
+  std::string from_stage;        ///< compare the records from the start of this stage on ("" = all)
+  int from_stage_index = 0;
 };
 
 /// A cuboid triaxial cell of the six `box` walls (`triaxial:`): σ1 along z (axial walls z_min,

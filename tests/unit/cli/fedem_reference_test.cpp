@@ -155,4 +155,77 @@ TEST(FedemReference, UserCurveIsComparedAndItsToleranceReported) {
   EXPECT_NE(r.output.find("max_rel <= 0.04: EXCEEDED"), std::string::npos) << r.output;
 }
 
+TEST(FedemReference, RowsOfAReferenceComparison) {
+  const std::vector<double> stage = {0, 0, 0, 1, 1, 2, 2, 2};
+  EXPECT_EQ(fedem::io::reference_rows(stage, false, 0), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(fedem::io::reference_rows(stage, true, 0), (std::vector<std::size_t>{2, 4, 7}));
+  EXPECT_EQ(fedem::io::reference_rows(stage, false, 1), (std::vector<std::size_t>{3, 4, 5, 6, 7}));
+  EXPECT_EQ(fedem::io::reference_rows(stage, true, 2), (std::vector<std::size_t>{7}));
+}
+
+// A reference restricted to the stages from one on (a triaxial's strain restarts at the shear
+// stage: cases/ci/triaxial_pullout_sand.yaml) is exported and compared from that stage on only.
+// Here x is the time (rising through the held clamp, where the clamp strain stands still and
+// "first bracketing segment" would pick the first arrival): the identical run scores zero.
+TEST(FedemReference, FromStageExportsAndComparesTheLaterStagesOnly) {
+  ScratchDir dir;
+  write_file(dir.file("case.yaml"), small_tensile_case());
+  ASSERT_EQ(run_fedem(dir.path().string(), "case.yaml -o out.h5 -q").status, 0);
+  const fedem::io::OutputFile f(dir.file("out.h5"));
+  EXPECT_EQ(f.stage_names(), (std::vector<std::string>{"a", "b"}));
+  const auto stage = f.series("stage").values, time = f.series("time").values;
+  const auto rows = fedem::io::reference_rows(stage, false, 1);
+  ASSERT_GT(rows.size(), 2u);
+
+  std::string log;
+  ASSERT_EQ(run_export(dir.path().string(),
+                       "out.h5 --x time --y clamp_force_per_width --points all --from-stage b -o ref.csv", &log),
+            0)
+      << log;
+  const std::string csv = read_file(dir.file("ref.csv"));
+  EXPECT_NE(csv.find("# from stage: b\n"), std::string::npos) << csv;
+  const auto points = csv_points(csv);
+  ASSERT_EQ(points.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(points[k].first, time[rows[k]]);
+  EXPECT_GT(points.front().first, time[fedem::io::stage_end_rows(stage).front()]);  // after stage a's end
+  EXPECT_EQ(run_export(dir.path().string(), "out.h5 --x clamp_strain --y clamp_force_per_width --from-stage c -o c.csv", &log),
+            2);
+  EXPECT_NE(log.find("no finished stage named 'c'"), std::string::npos) << log;
+
+  write_file(dir.file("case2.yaml"),
+             small_tensile_case("references:\n"
+                                "  - {name: own, file: ref.csv, x: time, y: clamp_force_per_width, tolerance: 1.0e-12,\n"
+                                "     from_stage: b}\n"));
+  const auto again = run_fedem(dir.path().string(), "case2.yaml -o out2.h5 -q --summary s.json");
+  ASSERT_EQ(again.status, 0) << again.output;
+  const std::string json = read_file(dir.file("s.json"));
+  EXPECT_NE(json.find("\"own\": {\"points\": " + std::to_string(rows.size()) + ", \"rms_abs\": 0, \"max_abs\": 0,"),
+            std::string::npos)
+      << json;
+  // Points of stage a are compared without from_stage and left out with it.
+  const auto force = f.series("clamp_force_per_width").values;
+  std::ostringstream early;
+  early.precision(17);
+  early << "time,force\n" << time[1] << "," << force[1] << "\n" << time[2] << "," << force[2] << "\n";
+  write_file(dir.file("early.csv"), early.str());
+  write_file(dir.file("case4.yaml"),
+             small_tensile_case("references:\n"
+                                "  - {name: all_stages, file: early.csv, x: time, y: clamp_force_per_width}\n"
+                                "  - {name: from_b, file: early.csv, x: time, y: clamp_force_per_width, from_stage: b}\n"));
+  ASSERT_LT(time[2], time[fedem::io::stage_end_rows(stage).front()]);
+  ASSERT_EQ(run_fedem(dir.path().string(), "case4.yaml -o out4.h5 -q --summary s4.json").status, 0);
+  const std::string json4 = read_file(dir.file("s4.json"));
+  EXPECT_NE(json4.find("\"all_stages\": {\"points\": 2, \"rms_abs\": 0,"), std::string::npos) << json4;
+  EXPECT_NE(json4.find("\"from_b\": {\"points\": 0,"), std::string::npos) << json4;
+
+  // A stage the case does not have is an input error naming the key.
+  write_file(dir.file("case3.yaml"),
+             small_tensile_case("references:\n"
+                                "  - {name: own, file: ref.csv, x: clamp_strain, y: clamp_force_per_width, from_stage: c}\n"));
+  const auto bad = run_fedem(dir.path().string(), "case3.yaml -o out3.h5 -q");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("references[0].from_stage"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("no stage named 'c'"), std::string::npos) << bad.output;
+}
+
 }  // namespace
