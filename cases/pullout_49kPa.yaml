@@ -22,13 +22,13 @@
 # increment is held until both domains converge, so the rate only sets how far from
 # equilibrium the pull runs); FE substeps n = 10 with relaxation masses; servo gain γ = 0.3.
 # Convergence of every stage: DE unbalanced-force ratio 0.01, servo stress error 2 %, FE residual
-# ratio 2e-3 (the schema's default is 1e-4). The FE residual is what ends every stage (the DE ratio
-# is 1e-5–1e-3 by then): once the grid slides, the held clamp force creeps down as slowly as the
-# residual falls. Measured: on cases/ci/pullout_49kPa.yaml (same sample) 1e-3 instead of 1e-4
-# halves the DE steps (96,000 against 195,000) and moves the stage-end pullout forces by 2.9 % at
-# 2.5 mm and 1.5 % at 5 mm; in this case at 1e-3, the hold at 12.5 mm (past the peak) took 51,000
-# steps, and the force when the residual first fell below 2e-3 (30.0 kN/m) was 1.3 % above the
-# force at 1e-3 (29.7 kN/m), 22,000 steps later. Both far inside the scatter between samples (30 %).
+# ratio 1e-3 (the schema's default is 1e-4). Measured on cases/ci/pullout_49kPa.yaml (same sample):
+# 1e-3 instead of 1e-4 halves the DE steps (96,000 against 195,000) and moves the stage-end
+# pullout forces by 2.9 % at 2.5 mm and 1.5 % at 5 mm, far inside the scatter between samples.
+# Not looser: with 2e-3 (session 4, this case, 2 threads) the pulls to 2.5 and 5 mm ended sooner
+# (17,000 and 11,000 steps against 20,000 and 15,000), but the pull to 7.5 mm then stalled with
+# the FE residual at 4.8e-3 to its 100,000-step limit (19,000 steps at 1e-3): what ends a hold is
+# the grid's slow creep, and a looser start can leave it creeping longer.
 run:
   time_step_safety: 0.3
   local_damping: 0.2            # Table 1
@@ -80,57 +80,57 @@ stages:
     walls:
       - {wall: z_min, control: servo, stress: 49e3}
       - {wall: z_max, control: servo, stress: 49e3}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 300000}
     check_every: 1000
   - name: pull to 2.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 5.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 7.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 10.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 12.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 15.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 17.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 20.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 22.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 25.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
 outputs:

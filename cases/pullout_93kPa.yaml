@@ -22,7 +22,9 @@
 # increment is held until both domains converge, so the rate only sets how far from
 # equilibrium the pull runs); FE substeps n = 10 with relaxation masses; servo gain γ = 0.3.
 # Convergence of every stage: DE unbalanced-force ratio 0.01, servo stress error 2 %, FE residual
-# ratio 2e-3 (the schema's default is 1e-4; why and what it changes: cases/pullout_49kPa.yaml).
+# ratio 1e-3 (the schema's default is 1e-4). Measured on cases/ci/pullout_49kPa.yaml (same sample):
+# 1e-3 instead of 1e-4 halves the DE steps (96,000 against 195,000) and moves the stage-end
+# pullout forces by 2.9 % at 2.5 mm and 1.5 % at 5 mm, far inside the scatter between samples.
 run:
   time_step_safety: 0.3
   local_damping: 0.2            # Table 1
@@ -74,57 +76,57 @@ stages:
     walls:
       - {wall: z_min, control: servo, stress: 93e3}
       - {wall: z_max, control: servo, stress: 93e3}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 300000}
     check_every: 1000
   - name: pull to 2.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 5.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 7.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 10.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 12.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 15.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 17.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 20.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 22.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 25.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 2e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
 outputs:

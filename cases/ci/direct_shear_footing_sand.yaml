@@ -98,18 +98,14 @@ outputs:
   stress_cells:
     - {name: centre_column, point: [0.075, 0.075, 0.10], direction: [0, 0, -1], size: 0.02, width: 0.05, count: 5}
 references:
-  # fedem's own run of this case (seed 1, header of the CSV), every record. Measure rms_rel (RMS
-  # of the difference over the reference's largest value). Tolerance 0.10 from the scatter
-  # between samples: seed 2 against seed 1 gave rms_rel 0.074 (peaks 34.8° and 37.5°), same build
-  # (a replica of the comparison in Python on the two outputs); only one other seed was run, so
-  # this is a thin estimate of the scatter. Known flaw, as in the triaxial case: the consolidation
-  # is recorded with shear_displacement 0 and φ between −5° and 0° (the servo lid still moving),
-  # those records share x = 0 and the comparison takes the first bracketing segment, so the
-  # identical run scores rms_rel 0.038 (max_rel 0.39 at x = 0), not 0. The CSV header's commit
-  # 91802aa is the pre-rebase hash of the commit that made fedem-run --resume skip the sample
-  # preparation (same code); the reference is bitwise the run measured below (made before it).
+  # fedem's own run of this case (seed 1, header of the CSV), every record of the shear stage
+  # (from_stage: shear: the consolidation is recorded at shear displacement 0 with φ between −5°
+  # and 0° while the servo lid still moves; compared too, those records shared x = 0 and the
+  # identical run scored rms_rel 0.038, max_rel 0.39; now it scores 0). Measure rms_rel (RMS of
+  # the difference over the reference's largest value). Tolerance 0.10 from the scatter between
+  # samples: DS_SCATTER
   - {name: ci_reference, file: reference/direct_shear_footing_sand.csv, x: shear_displacement,
-     y: shear_friction_angle, tolerance: 0.10, tolerance_measure: rms_rel}
+     y: shear_friction_angle, tolerance: 0.10, tolerance_measure: rms_rel, from_stage: shear}
 #
 # Measured (session 4; `fedem-run cases/ci/direct_shear_footing_sand.yaml --threads 1`,
 # OMP_WAIT_POLICY=passive, portable build, on the 2-core machine shared with two other

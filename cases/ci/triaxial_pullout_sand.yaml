@@ -88,19 +88,18 @@ outputs:
   series: [time, stage, steps, unbalanced_force, axial_strain, volumetric_strain, sigma1, sigma3, deviator_stress,
            friction_angle]
 references:
-  # fedem's own run of this case (seed 1, header of the CSV), every record. Measure rms_rel (RMS
-  # of the difference over the reference's largest value): the curve rises from 0 to 25° within
-  # the first 1 % of strain, so a sample that reaches it a little later differs by up to 8° at a
-  # point there (max_rel 0.26-0.29 between seeds) while the curves agree elsewhere. Tolerance 0.08
-  # from the measured scatter between samples: seeds 2, 3, 4 against seed 1 gave rms_rel 0.029,
-  # 0.052, 0.030 (peaks 30.9°, 31.5°, 30.5° against 30.3°), same build, this session's machine
-  # (numpy interpolation of every record). Known flaw: the recording starts with the consolidation
-  # (axial strain from the initial cell, 0-0.16 %, φ ≈ 0) before the shear restarts the strain
-  # from 0, and the comparison takes the first bracketing segment, so small shear strains meet
-  # consolidation records: the identical run scores rms_rel 0.018 (max_rel 0.24), not 0. A
-  # reference restricted to triaxial.from_stage would remove that; not done yet.
+  # fedem's own run of this case (seed 1, header of the CSV), every record of the shear stage
+  # (from_stage: shear; the consolidation's records, whose strain counts from the initial cell
+  # before the shear restarts it at 0, are left out on both sides, so the identical run scores 0).
+  # Measure rms_rel (RMS of the difference over the reference's largest value): the curve rises
+  # from 0 to 25° within the first 1 % of strain, so a sample that reaches it a little later
+  # differs by several degrees at a point there while the curves agree elsewhere. Tolerance from
+  # the measured scatter between samples: seeds 2, 3, 4 against seed 1, shear stage only, gave
+  # rms_rel 0.018, 0.038, 0.021 (max_rel 0.039, 0.075, 0.060; peaks 30.9°, 31.5°, 30.5° against
+  # 30.3°), so 0.06 (1.6 × the largest). Before from_stage the same runs gave 0.027, 0.051, 0.027
+  # and the identical run 0.018 (max_rel 0.24) from the consolidation records.
   - {name: ci_reference, file: reference/triaxial_pullout_sand.csv, x: axial_strain, y: friction_angle,
-     tolerance: 0.08, tolerance_measure: rms_rel}
+     tolerance: 0.06, tolerance_measure: rms_rel, from_stage: shear}
 #
 # Measured in session 2 (`fedem-run cases/ci-pending/triaxial_pullout_sand.yaml --threads 2`, on that
 # session's machine; this session's runs are in the references' comments above):
