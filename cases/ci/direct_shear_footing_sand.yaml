@@ -103,7 +103,9 @@ references:
   # and 0° while the servo lid still moves; compared too, those records shared x = 0 and the
   # identical run scored rms_rel 0.038, max_rel 0.39; now it scores 0). Measure rms_rel (RMS of
   # the difference over the reference's largest value). Tolerance 0.10 from the scatter between
-  # samples: DS_SCATTER
+  # samples: seed 2 against seed 1, shear stage only, rms_rel 0.076, max_rel 0.116 (peaks 34.8°
+  # and 37.5°; 0.074 with the consolidation records in), same build; only one other seed was run,
+  # so this is a thin estimate of the scatter.
   - {name: ci_reference, file: reference/direct_shear_footing_sand.csv, x: shear_displacement,
      y: shear_friction_angle, tolerance: 0.10, tolerance_measure: rms_rel, from_stage: shear}
 #
