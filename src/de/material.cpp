@@ -30,6 +30,7 @@ int MaterialTable::add(const Material& m) {
       pairs[static_cast<std::size_t>(a * n + b)] =
           (a < n_old && b < n_old) ? pairs_[static_cast<std::size_t>(a * n_old + b)] : mix(materials_[static_cast<std::size_t>(a)], materials_[static_cast<std::size_t>(b)]);
   pairs_ = std::move(pairs);
+  ++revision_;
   return n - 1;
 }
 
@@ -39,6 +40,7 @@ void MaterialTable::set_pair(int a, int b, const PairParameters& p) {
     throw InputError("set_pair: pair parameters must be >= 0");
   pairs_[static_cast<std::size_t>(a * size() + b)] = p;
   pairs_[static_cast<std::size_t>(b * size() + a)] = p;
+  ++revision_;
 }
 
 bool MaterialTable::any_rolling() const {

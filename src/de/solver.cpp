@@ -7,9 +7,23 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 #include "fedem/core/error.hpp"
+#include "fedem/core/lanes.hpp"
 #include "fedem/core/parallel.hpp"
+#include "fedem/de/contact_law_lanes.hpp"
+
+// x86-64 with GCC or Clang: the pair kernel also has an AVX2 form, picked at run time.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX2__)
+#define FEDEM_PAIR_AVX2 1
+#else
+#define FEDEM_PAIR_AVX2 0
+#endif
+// The kernels' packs are passed only to always-inlined functions (lanes.hpp): none crosses a
+// call boundary, so GCC's note that 32-byte packs change the calling convention without AVX
+// does not apply (it is raised where templates are instantiated, at the end of the file).
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace fedem::de {
 namespace {
@@ -42,9 +56,155 @@ inline Vec3 damp(const Vec3& f, const Vec3& v_mid, double lambda) {
           f.z() - lambda * std::abs(f.z()) * sign(v_mid.z())};
 }
 
+/// Contacts the particle-pair kernel runs side by side (lanes of contact_law_lanes).
+#ifndef FEDEM_PAIR_LANES
+#define FEDEM_PAIR_LANES 2
+#endif
+constexpr int kPairLanes = FEDEM_PAIR_LANES;
+
+/// Packs of base[idx[l]] (or of its member `field`), one lane per index, built in registers.
+template <class D, class T, std::size_t... L>
+[[gnu::always_inline]] inline D gather(const T* base, const std::size_t* idx, std::index_sequence<L...>) {
+  return D{base[idx[L]]...};
+}
+template <class D, class S, class T, std::size_t... L>
+[[gnu::always_inline]] inline D gather(const S* base, T S::*field, const std::size_t* idx, std::index_sequence<L...>) {
+  return D{(base[idx[L]].*field)...};
+}
+template <class D, std::size_t... L>
+[[gnu::always_inline]] inline lanes::V3<D> gather3(const Vec3* base, const std::size_t* idx, std::index_sequence<L...>) {
+  return {D{base[idx[L]].x()...}, D{base[idx[L]].y()...}, D{base[idx[L]].z()...}};
+}
+template <class D, class S, std::size_t... L>
+[[gnu::always_inline]] inline lanes::V3<D> gather3(const S* base, Vec3 S::*field, const std::size_t* idx,
+                                                   std::index_sequence<L...>) {
+  return {D{(base[idx[L]].*field).x()...}, D{(base[idx[L]].*field).y()...}, D{(base[idx[L]].*field).z()...}};
+}
+
+/// What the pair kernel reads and writes (the solver's arrays).
+struct PairArrays {
+  const Index* a;
+  const Index* b;
+  const Vec3* position;
+  const Vec3* velocity;
+  const Vec3* spin;
+  const double* radius;
+  const ContactParameters* params;
+  ContactHistory* history;
+  Vec3* force;
+  Vec3* torque_a;
+  Vec3* torque_b;
+  double* stiffness;
+};
+
+/// The pair contacts k[0..W) (touching), one per lane: geometry, law, outputs. Lane for lane the
+/// operations of the scalar form (contact point at the middle of the overlap, arms from the
+/// centres, moment of the force about each centre), so results are bitwise the scalar ones.
+/// All inputs are gathered before any output is written, so a lane may repeat another's contact.
+template <Rolling R, int W>
+[[gnu::always_inline]] inline void pair_contacts_lanes(const PairArrays& s, const Index* k, double dt_scalar,
+                                                       typename lanes::Pack<W>::D& max_ratio) {
+  using D = typename lanes::Pack<W>::D;
+  using lanes::V3;
+  constexpr auto lane = std::make_index_sequence<W>{};
+  std::size_t c[W], i[W], j[W];
+  for (int l = 0; l < W; ++l) {
+    c[l] = static_cast<std::size_t>(k[l]);
+    i[l] = static_cast<std::size_t>(s.a[c[l]]);
+    j[l] = static_cast<std::size_t>(s.b[c[l]]);
+  }
+  const V3<D> xi = gather3<D>(s.position, i, lane), xj = gather3<D>(s.position, j, lane);
+  const V3<D> vi = gather3<D>(s.velocity, i, lane), vj = gather3<D>(s.velocity, j, lane);
+  const V3<D> wa = gather3<D>(s.spin, i, lane), wb = gather3<D>(s.spin, j, lane);
+  const D ri = gather<D>(s.radius, i, lane), rj = gather<D>(s.radius, j, lane);
+  const ContactParametersLanes<D> cp{gather<D>(s.params, &ContactParameters::kn, c, lane),
+                                     gather<D>(s.params, &ContactParameters::kt, c, lane),
+                                     gather<D>(s.params, &ContactParameters::friction, c, lane),
+                                     gather<D>(s.params, &ContactParameters::kr, c, lane),
+                                     gather<D>(s.params, &ContactParameters::rolling_limit, c, lane)};
+  ContactHistoryLanes<D> h;
+  h.shear_force = gather3<D>(s.history, &ContactHistory::shear_force, c, lane);
+  if constexpr (R == Rolling::kOn) h.rolling_angle = gather3<D>(s.history, &ContactHistory::rolling_angle, c, lane);
+  h.normal = gather3<D>(s.history, &ContactHistory::normal, c, lane);
+  const D dt = D{} + dt_scalar;
+  const V3<D> d = xi - xj;
+  const D dist2 = lanes::squared_norm(d);
+  const D reach = ri + rj;
+  // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
+  // threshold; the guard keeps that case finite so it reports instead of making NaNs.
+  const D root = lanes::sqrt(dist2);
+  const D inv_dist = 1.0 / lanes::select(root < 1e-300, D{} + 1e-300, root);  // std::max(root, 1e-300)
+  const D dist = dist2 * inv_dist;
+  ContactGeometryLanes<D> g;
+  g.normal = inv_dist * d;  // from B (j) to A (i)
+  g.overlap = reach - dist;
+  const V3<D> arm_a = (-(ri - 0.5 * g.overlap)) * g.normal;  // contact point − x_A
+  const V3<D> arm_b = (rj - 0.5 * g.overlap) * g.normal;     // contact point − x_B
+  g.relative_velocity = (vi + lanes::cross(wa, arm_a)) - (vj + lanes::cross(wb, arm_b));
+  g.relative_spin = wa - wb;
+  g.mean_spin_normal = 0.5 * lanes::dot(wa + wb, g.normal);
+  V3<D> f, m;
+  contact_law_lanes<R>(g, cp, h, dt, f, m);
+  const V3<D> ta = lanes::cross(arm_a, f) + m;
+  const V3<D> tb = lanes::cross(arm_b, -f) - m;
+  const D ratio = g.overlap / lanes::select(rj < ri, rj, ri);  // overlap / std::min(ri, rj)
+  max_ratio = lanes::select(max_ratio < ratio, ratio, max_ratio);  // std::max(max_ratio, ratio)
+  const auto store = [](Vec3& x, int l, const V3<D>& v) { x = Vec3(v.x[l], v.y[l], v.z[l]); };
+  for (int l = 0; l < W; ++l) {
+    ContactHistory& hc = s.history[c[l]];
+    store(hc.shear_force, l, h.shear_force);
+    if constexpr (R == Rolling::kOn) store(hc.rolling_angle, l, h.rolling_angle);
+    store(hc.normal, l, h.normal);
+    store(s.force[c[l]], l, f);
+    store(s.torque_a[c[l]], l, ta);
+    store(s.torque_b[c[l]], l, tb);
+    s.stiffness[c[l]] = cp.kn[l];
+  }
+}
+
+/// The touching pair contacts active[0..m), W at a time (a short last group repeats its last
+/// contact); max_ratio takes the largest overlap / min(r_A, r_B).
+template <Rolling R, int W>
+[[gnu::always_inline]] inline void pair_chunk(const PairArrays& s, const Index* active, Index m, double dt,
+                                              double& max_ratio) {
+  typename lanes::Pack<W>::D ratio{};
+  for (Index q = 0; q < m; q += W) {
+    Index k[W];
+    for (int l = 0; l < W; ++l) k[l] = active[std::min(q + l, m - 1)];
+    pair_contacts_lanes<R, W>(s, k, dt, ratio);
+  }
+  for (int l = 0; l < W; ++l) max_ratio = std::max(max_ratio, ratio[l]);
+}
+
+/// The chunk with the build's instructions: two lanes (SSE2, the portable x86-64 build), four
+/// when the build targets AVX.
+template <Rolling R>
+void pair_chunk_portable(const PairArrays& s, const Index* active, Index m, double dt, double& max_ratio) {
+#if defined(__AVX__)
+  pair_chunk<R, 4>(s, active, m, dt, max_ratio);
+#else
+  pair_chunk<R, 2>(s, active, m, dt, max_ratio);
+#endif
+}
+
+#if FEDEM_PAIR_AVX2
+/// The same chunk with AVX2 instructions, four lanes, chosen at run time on CPUs that have them.
+/// Bitwise the portable result: the same IEEE operations lane by lane, and no FMA (the target
+/// is "avx2" alone, which does not enable FMA contraction).
+template <Rolling R>
+__attribute__((target("avx2"))) void pair_chunk_avx2(const PairArrays& s, const Index* active, Index m, double dt,
+                                                     double& max_ratio) {
+  pair_chunk<R, 4>(s, active, m, dt, max_ratio);
+}
+#endif
+
 }  // namespace
 
-Solver::Solver(SolverSettings settings) : settings_(std::move(settings)) {}
+Solver::Solver(SolverSettings settings) : settings_(std::move(settings)) {
+#if FEDEM_PAIR_AVX2
+  wide_lanes_ = __builtin_cpu_supports("avx2");
+#endif
+}
 
 Index Solver::add_wall(const Wall& w) {
   if (!(std::abs(w.normal.norm() - 1.0) < 1e-9)) throw InputError("wall '" + w.name + "': normal must be a unit vector");
@@ -137,6 +297,29 @@ void Solver::rebuild_neighbors() {
   build_a_ = {};
   build_b_ = {};
   ++rebuilds_;
+  update_contact_parameters();
+}
+
+void Solver::update_contact_parameters() {
+  const ParticleSet& p = particles_;
+  const MaterialTable& mats = materials_;
+  pair_params_.resize(static_cast<std::size_t>(pairs_.size()));
+  for (std::size_t k = 0; k < pair_params_.size(); ++k) {
+    const auto i = static_cast<std::size_t>(pairs_.a[k]), j = static_cast<std::size_t>(pairs_.b[k]);
+    const PairParameters& pp = mats.pair(p.material[i], p.material[j]);
+    pair_params_[k] = make_contact_parameters(mats[p.material[i]].young_modulus, p.radius[i], mats[p.material[j]].young_modulus,
+                                              p.radius[j], pp.stiffness_ratio, pp.friction, pp.rolling_stiffness, pp.rolling_limit);
+  }
+  wall_params_.resize(static_cast<std::size_t>(wall_pairs_.size()));
+  for (std::size_t k = 0; k < wall_params_.size(); ++k) {
+    const auto i = static_cast<std::size_t>(wall_pairs_.a[k]);
+    const int wm = walls_[static_cast<std::size_t>(wall_pairs_.b[k])].material;
+    const double r = p.radius[i];
+    const PairParameters& pp = mats.pair(p.material[i], wm);
+    wall_params_[k] = make_contact_parameters(mats[p.material[i]].young_modulus, r, mats[wm].young_modulus, r,
+                                              pp.stiffness_ratio, pp.friction, pp.rolling_stiffness, pp.rolling_limit);
+  }
+  params_revision_ = mats.revision();
 }
 
 void Solver::update_time_step() {
@@ -180,26 +363,32 @@ void Solver::begin_step() {
 
 template <Rolling R>
 void Solver::compute_pair_forces() {
-  // Row by row: particle i's contacts as A are the contiguous range first[i] .. first[i + 1]
-  // (the list is sorted by (a, b)), so i's data is loaded once per row. Each contact writes
-  // only its own slot: race-free, the same for any thread count.
+  // The contacts of a thread's rows [lo, hi) are the contiguous range first[lo] .. first[hi]
+  // (the list is sorted by (a, b)). They are taken in chunks: a first pass finds the touching
+  // ones (and clears the history of those that stopped touching), a second runs the law on
+  // those only, so the law's loop has no data-dependent branch on contact state. Each contact
+  // writes only its own slot: race-free, the same for any thread count.
   const Index n = particles_.size();
   const Index nc = pairs_.size();
   const ParticleSet& p = particles_;
-  const MaterialTable& mats = materials_;
   const Index* const first = adjacency_.first.data();
+  const Index* const pair_a = pairs_.a.data();
   const Index* const pair_b = pairs_.b.data();
   const Vec3* const position = p.position.data();
-  const Vec3* const velocity = p.velocity.data();
-  const Vec3* const spin = p.angular_velocity.data();
   const double* const radius = p.radius.data();
-  const int* const material = p.material.data();
   ContactHistory* const history = pairs_.history.data();
   Vec3* const force = pairs_.force.data();
   Vec3* const torque_a = pairs_.torque_a.data();
   Vec3* const torque_b = pairs_.torque_b.data();
   double* const stiffness = pairs_.normal_stiffness.data();
+  const PairArrays arrays{pair_a, pair_b, position, p.velocity.data(), p.angular_velocity.data(), radius,
+                          pair_params_.data(), history, force, torque_a, torque_b, stiffness};
   const double dt = dt_;
+#if FEDEM_PAIR_AVX2
+  const auto chunk = wide_lanes_ ? &pair_chunk_avx2<R> : &pair_chunk_portable<R>;
+#else
+  const auto chunk = &pair_chunk_portable<R>;
+#endif
   double max_ratio = 0.0;
   Index touching = 0;
 #pragma omp parallel reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMinContacts)
@@ -209,57 +398,33 @@ void Solver::compute_pair_forces() {
 #else
     const auto [lo, hi] = balanced_rows(first, n, 0, 1);
 #endif
-    for (Index ii = lo; ii < hi; ++ii) {
-      const auto i = static_cast<std::size_t>(ii);
-      const Vec3 xi = position[i], vi = velocity[i], wa = spin[i];
-      const double ri = radius[i];
-      const int mi = material[i];
-      const double ei = mats[mi].young_modulus;
-      for (Index c = first[i]; c < first[i + 1]; ++c) {
+    constexpr Index kChunk = 256;
+    Index active[kChunk], ended[kChunk];
+    for (Index c0 = first[lo]; c0 < first[hi]; c0 += kChunk) {
+      const Index c1 = std::min(c0 + kChunk, first[hi]);
+      Index m = 0, e = 0;
+      for (Index c = c0; c < c1; ++c) {
         const auto k = static_cast<std::size_t>(c);
-        const auto j = static_cast<std::size_t>(pair_b[k]);
-        const Vec3 d = xi - position[j];
-        const double rj = radius[j];
-        const double dist2 = d.squaredNorm();
-        const double reach = ri + rj;
-        if (dist2 >= reach * reach) {  // not touching: the contact ends and forgets its history
-          if (stiffness[k] != 0.0) {   // outputs already zero if it ended earlier
-            history[k] = ContactHistory{};
-            force[k].setZero();
-            torque_a[k].setZero();
-            torque_b[k].setZero();
-            stiffness[k] = 0.0;
-          }
-          continue;
-        }
-        // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
-        // threshold; guard the division anyway so that case reports instead of making NaNs.
-        const double inv_dist = 1.0 / std::max(std::sqrt(dist2), 1e-300);
-        const double dist = dist2 * inv_dist;
-        const Vec3 nrm = d * inv_dist;  // from B (j) to A (i)
-        const double overlap = reach - dist;
-        const Vec3 arm_a = -(ri - 0.5 * overlap) * nrm;  // contact point − x_A
-        const Vec3 arm_b = (rj - 0.5 * overlap) * nrm;   // contact point − x_B
-        const Vec3& wb = spin[j];
-        ContactGeometry g;
-        g.normal = nrm;
-        g.overlap = overlap;
-        g.relative_velocity = (vi + wa.cross(arm_a)) - (velocity[j] + wb.cross(arm_b));
-        g.relative_spin = wa - wb;
-        g.mean_spin_normal = 0.5 * (wa + wb).dot(nrm);
-        g.mean_radius = 0.5 * reach;
-        const int mj = material[j];
-        const PairParameters& pp = mats.pair(mi, mj);
-        const ContactParameters cp = make_contact_parameters(ei, ri, mats[mj].young_modulus, rj, pp.stiffness_ratio,
-                                                             pp.friction, pp.rolling_stiffness, pp.rolling_limit);
-        const ContactResponse out = contact_law<R>(g, cp, history[k], dt);
-        force[k] = out.force;
-        torque_a[k] = arm_a.cross(out.force) + out.moment;
-        torque_b[k] = arm_b.cross(-out.force) - out.moment;
-        stiffness[k] = cp.kn;
-        max_ratio = std::max(max_ratio, overlap / std::min(ri, rj));
-        ++touching;
+        const auto i = static_cast<std::size_t>(pair_a[k]), j = static_cast<std::size_t>(pair_b[k]);
+        const double reach = radius[i] + radius[j];
+        const int touch = !((position[i] - position[j]).squaredNorm() >= reach * reach);
+        active[m] = c;
+        m += touch;
+        ended[e] = c;
+        e += (1 - touch) & static_cast<int>(stiffness[k] != 0.0);
       }
+      // Not touching any more: the contact ends and forgets its history (the outputs of one
+      // that ended earlier are already zero).
+      for (Index q = 0; q < e; ++q) {
+        const auto k = static_cast<std::size_t>(ended[q]);
+        history[k] = ContactHistory{};
+        force[k].setZero();
+        torque_a[k].setZero();
+        torque_b[k].setZero();
+        stiffness[k] = 0.0;
+      }
+      touching += m;
+      if (m > 0) chunk(arrays, active, m, dt, max_ratio);
     }
   }
   stats_.max_overlap_ratio = max_ratio;
@@ -270,7 +435,6 @@ template <Rolling R, bool Finite>
 void Solver::compute_wall_forces() {
   const Index nc = wall_pairs_.size();
   const ParticleSet& p = particles_;
-  const MaterialTable& mats = materials_;
   const double dt = dt_;
   double max_ratio = stats_.max_overlap_ratio;
   Index touching = 0;
@@ -311,10 +475,7 @@ void Solver::compute_wall_forces() {
     g.relative_spin = wa;
     g.mean_spin_normal = 0.5 * wa.dot(n);
     g.mean_radius = r;  // the wall takes the particle's radius (see Wall)
-    const PairParameters& pp = mats.pair(p.material[i], w.material);
-    const ContactParameters cp = make_contact_parameters(mats[p.material[i]].young_modulus, r,
-                                                         mats[w.material].young_modulus, r, pp.stiffness_ratio,
-                                                         pp.friction, pp.rolling_stiffness, pp.rolling_limit);
+    const ContactParameters& cp = wall_params_[k];
     const ContactResponse out = contact_law<R>(g, cp, wall_pairs_.history[k], dt);
     wall_pairs_.force[k] = out.force;
     wall_pairs_.torque_a[k] = arm_a.cross(out.force) + out.moment;
@@ -380,6 +541,7 @@ void Solver::gather_forces() {
 }
 
 void Solver::compute_contact_forces() {
+  if (materials_.revision() != params_revision_) update_contact_parameters();
   if (rolling_) {
     compute_pair_forces<Rolling::kOn>();
     if (finite_walls_) compute_wall_forces<Rolling::kOn, true>();

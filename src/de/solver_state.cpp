@@ -54,6 +54,7 @@ void Solver::restore_state(const SolverState& s) {
   stats_ = s.statistics;
   adjacency_.build(pairs_, particles_.size());
   build_rows(wall_pairs_.a, particles_.size(), wall_first_);
+  update_contact_parameters();
   initialized_ = true;
 }
 

@@ -48,6 +48,9 @@ class MaterialTable {
   [[nodiscard]] bool any_rolling() const;
   /// Find a material by name; -1 if absent.
   [[nodiscard]] int find(const std::string& name) const;
+  /// Counts the changes (add, set_pair): a solver caching per-contact parameters refreshes them
+  /// when it moves.
+  [[nodiscard]] unsigned long revision() const { return revision_; }
 
   /// The mixing rule described above.
   static PairParameters mix(const Material& a, const Material& b);
@@ -55,6 +58,7 @@ class MaterialTable {
  private:
   std::vector<Material> materials_;
   std::vector<PairParameters> pairs_;  // size()×size(), row-major
+  unsigned long revision_ = 0;
 };
 
 }  // namespace fedem::de

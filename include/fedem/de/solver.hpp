@@ -119,6 +119,7 @@ class Solver {
   void gather_and_integrate();
   void finish_step(const StepChecks& checks);
   void rebuild_neighbors();
+  void update_contact_parameters();
   void update_time_step();
   [[noreturn]] void fail(const std::string& symptom) const;
 
@@ -135,10 +136,15 @@ class Solver {
   std::vector<Vec3> position_at_build_;
   std::vector<Vec3> wall_point_at_build_;
   std::vector<Index> build_a_, build_b_;
+  // Per-contact law parameters (Eqs. 5, 6, 9, 10), functions of the radii and materials only:
+  // made at each list build and whenever the material table changes (its revision moves).
+  std::vector<ContactParameters> pair_params_, wall_params_;
+  unsigned long params_revision_ = 0;
 
   bool initialized_ = false;
   bool rolling_ = false;
   bool finite_walls_ = false;  // some wall has a finite extent (settled in initialize)
+  bool wide_lanes_ = false;    // the CPU runs the pair kernel's AVX2 form (same results)
   bool needs_rebuild_ = true;
   double skin_ = 0.0;
   double dt_ = 0.0;
