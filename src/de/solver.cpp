@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -13,19 +14,11 @@
 #include "fedem/core/lanes.hpp"
 #include "fedem/core/parallel.hpp"
 #include "fedem/de/contact_law_lanes.hpp"
+#include "step_kernels.hpp"
 
-// x86-64 with GCC or Clang: the pair kernel also has an AVX2 form, picked at run time.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX2__)
-#define FEDEM_PAIR_AVX2 1
-#else
-#define FEDEM_PAIR_AVX2 0
-#endif
-// The kernels' packs are passed only to always-inlined functions (lanes.hpp): none crosses a
-// call boundary, so GCC's note that 32-byte packs change the calling convention without AVX
-// does not apply (it is raised where templates are instantiated, at the end of the file).
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace fedem::de {
+using namespace detail;
 namespace {
 
 /// Loops shorter than this run on one thread: below it the fork/join of a parallel region costs
@@ -46,157 +39,6 @@ inline std::pair<fedem::Index, fedem::Index> balanced_rows(const fedem::Index* f
   };
   return {row_at(t), row_at(t + 1)};
 }
-
-inline double sign(double x) { return static_cast<double>((x > 0.0) - (x < 0.0)); }
-
-/// Cundall local damping of one force (or moment) vector, component by component:
-/// F_i ← F_i − λ |F_i| sign(v_i), v the mid-step velocity estimate (DESIGN appendix).
-inline Vec3 damp(const Vec3& f, const Vec3& v_mid, double lambda) {
-  return {f.x() - lambda * std::abs(f.x()) * sign(v_mid.x()), f.y() - lambda * std::abs(f.y()) * sign(v_mid.y()),
-          f.z() - lambda * std::abs(f.z()) * sign(v_mid.z())};
-}
-
-/// Contacts the particle-pair kernel runs side by side (lanes of contact_law_lanes).
-#ifndef FEDEM_PAIR_LANES
-#define FEDEM_PAIR_LANES 2
-#endif
-constexpr int kPairLanes = FEDEM_PAIR_LANES;
-
-/// Packs of base[idx[l]] (or of its member `field`), one lane per index, built in registers.
-template <class D, class T, std::size_t... L>
-[[gnu::always_inline]] inline D gather(const T* base, const std::size_t* idx, std::index_sequence<L...>) {
-  return D{base[idx[L]]...};
-}
-template <class D, class S, class T, std::size_t... L>
-[[gnu::always_inline]] inline D gather(const S* base, T S::*field, const std::size_t* idx, std::index_sequence<L...>) {
-  return D{(base[idx[L]].*field)...};
-}
-template <class D, std::size_t... L>
-[[gnu::always_inline]] inline lanes::V3<D> gather3(const Vec3* base, const std::size_t* idx, std::index_sequence<L...>) {
-  return {D{base[idx[L]].x()...}, D{base[idx[L]].y()...}, D{base[idx[L]].z()...}};
-}
-template <class D, class S, std::size_t... L>
-[[gnu::always_inline]] inline lanes::V3<D> gather3(const S* base, Vec3 S::*field, const std::size_t* idx,
-                                                   std::index_sequence<L...>) {
-  return {D{(base[idx[L]].*field).x()...}, D{(base[idx[L]].*field).y()...}, D{(base[idx[L]].*field).z()...}};
-}
-
-/// What the pair kernel reads and writes (the solver's arrays).
-struct PairArrays {
-  const Index* a;
-  const Index* b;
-  const Vec3* position;
-  const Vec3* velocity;
-  const Vec3* spin;
-  const double* radius;
-  const ContactParameters* params;
-  ContactHistory* history;
-  Vec3* force;
-  Vec3* torque_a;
-  Vec3* torque_b;
-  double* stiffness;
-};
-
-/// The pair contacts k[0..W) (touching), one per lane: geometry, law, outputs. Lane for lane the
-/// operations of the scalar form (contact point at the middle of the overlap, arms from the
-/// centres, moment of the force about each centre), so results are bitwise the scalar ones.
-/// All inputs are gathered before any output is written, so a lane may repeat another's contact.
-template <Rolling R, int W>
-[[gnu::always_inline]] inline void pair_contacts_lanes(const PairArrays& s, const Index* k, double dt_scalar,
-                                                       typename lanes::Pack<W>::D& max_ratio) {
-  using D = typename lanes::Pack<W>::D;
-  using lanes::V3;
-  constexpr auto lane = std::make_index_sequence<W>{};
-  std::size_t c[W], i[W], j[W];
-  for (int l = 0; l < W; ++l) {
-    c[l] = static_cast<std::size_t>(k[l]);
-    i[l] = static_cast<std::size_t>(s.a[c[l]]);
-    j[l] = static_cast<std::size_t>(s.b[c[l]]);
-  }
-  const V3<D> xi = gather3<D>(s.position, i, lane), xj = gather3<D>(s.position, j, lane);
-  const V3<D> vi = gather3<D>(s.velocity, i, lane), vj = gather3<D>(s.velocity, j, lane);
-  const V3<D> wa = gather3<D>(s.spin, i, lane), wb = gather3<D>(s.spin, j, lane);
-  const D ri = gather<D>(s.radius, i, lane), rj = gather<D>(s.radius, j, lane);
-  const ContactParametersLanes<D> cp{gather<D>(s.params, &ContactParameters::kn, c, lane),
-                                     gather<D>(s.params, &ContactParameters::kt, c, lane),
-                                     gather<D>(s.params, &ContactParameters::friction, c, lane),
-                                     gather<D>(s.params, &ContactParameters::kr, c, lane),
-                                     gather<D>(s.params, &ContactParameters::rolling_limit, c, lane)};
-  ContactHistoryLanes<D> h;
-  h.shear_force = gather3<D>(s.history, &ContactHistory::shear_force, c, lane);
-  if constexpr (R == Rolling::kOn) h.rolling_angle = gather3<D>(s.history, &ContactHistory::rolling_angle, c, lane);
-  h.normal = gather3<D>(s.history, &ContactHistory::normal, c, lane);
-  const D dt = D{} + dt_scalar;
-  const V3<D> d = xi - xj;
-  const D dist2 = lanes::squared_norm(d);
-  const D reach = ri + rj;
-  // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
-  // threshold; the guard keeps that case finite so it reports instead of making NaNs.
-  const D root = lanes::sqrt(dist2);
-  const D inv_dist = 1.0 / lanes::select(root < 1e-300, D{} + 1e-300, root);  // std::max(root, 1e-300)
-  const D dist = dist2 * inv_dist;
-  ContactGeometryLanes<D> g;
-  g.normal = inv_dist * d;  // from B (j) to A (i)
-  g.overlap = reach - dist;
-  const V3<D> arm_a = (-(ri - 0.5 * g.overlap)) * g.normal;  // contact point − x_A
-  const V3<D> arm_b = (rj - 0.5 * g.overlap) * g.normal;     // contact point − x_B
-  g.relative_velocity = (vi + lanes::cross(wa, arm_a)) - (vj + lanes::cross(wb, arm_b));
-  g.relative_spin = wa - wb;
-  g.mean_spin_normal = 0.5 * lanes::dot(wa + wb, g.normal);
-  V3<D> f, m;
-  contact_law_lanes<R>(g, cp, h, dt, f, m);
-  const V3<D> ta = lanes::cross(arm_a, f) + m;
-  const V3<D> tb = lanes::cross(arm_b, -f) - m;
-  const D ratio = g.overlap / lanes::select(rj < ri, rj, ri);  // overlap / std::min(ri, rj)
-  max_ratio = lanes::select(max_ratio < ratio, ratio, max_ratio);  // std::max(max_ratio, ratio)
-  const auto store = [](Vec3& x, int l, const V3<D>& v) { x = Vec3(v.x[l], v.y[l], v.z[l]); };
-  for (int l = 0; l < W; ++l) {
-    ContactHistory& hc = s.history[c[l]];
-    store(hc.shear_force, l, h.shear_force);
-    if constexpr (R == Rolling::kOn) store(hc.rolling_angle, l, h.rolling_angle);
-    store(hc.normal, l, h.normal);
-    store(s.force[c[l]], l, f);
-    store(s.torque_a[c[l]], l, ta);
-    store(s.torque_b[c[l]], l, tb);
-    s.stiffness[c[l]] = cp.kn[l];
-  }
-}
-
-/// The touching pair contacts active[0..m), W at a time (a short last group repeats its last
-/// contact); max_ratio takes the largest overlap / min(r_A, r_B).
-template <Rolling R, int W>
-[[gnu::always_inline]] inline void pair_chunk(const PairArrays& s, const Index* active, Index m, double dt,
-                                              double& max_ratio) {
-  typename lanes::Pack<W>::D ratio{};
-  for (Index q = 0; q < m; q += W) {
-    Index k[W];
-    for (int l = 0; l < W; ++l) k[l] = active[std::min(q + l, m - 1)];
-    pair_contacts_lanes<R, W>(s, k, dt, ratio);
-  }
-  for (int l = 0; l < W; ++l) max_ratio = std::max(max_ratio, ratio[l]);
-}
-
-/// The chunk with the build's instructions: two lanes (SSE2, the portable x86-64 build), four
-/// when the build targets AVX.
-template <Rolling R>
-void pair_chunk_portable(const PairArrays& s, const Index* active, Index m, double dt, double& max_ratio) {
-#if defined(__AVX__)
-  pair_chunk<R, 4>(s, active, m, dt, max_ratio);
-#else
-  pair_chunk<R, 2>(s, active, m, dt, max_ratio);
-#endif
-}
-
-#if FEDEM_PAIR_AVX2
-/// The same chunk with AVX2 instructions, four lanes, chosen at run time on CPUs that have them.
-/// Bitwise the portable result: the same IEEE operations lane by lane, and no FMA (the target
-/// is "avx2" alone, which does not enable FMA contraction).
-template <Rolling R>
-__attribute__((target("avx2"))) void pair_chunk_avx2(const PairArrays& s, const Index* active, Index m, double dt,
-                                                     double& max_ratio) {
-  pair_chunk<R, 4>(s, active, m, dt, max_ratio);
-}
-#endif
 
 }  // namespace
 
@@ -361,34 +203,35 @@ void Solver::begin_step() {
   }
 }
 
+StepArrays Solver::step_arrays() {
+  ParticleSet& p = particles_;
+  StepArrays s{};
+  s.pair = {pairs_.a.data(), pairs_.b.data(), p.position.data(), p.velocity.data(), p.angular_velocity.data(),
+            p.radius.data(), pair_params_.data(), pairs_.history.data(), pairs_.force.data(), pairs_.torque_a.data(),
+            pairs_.torque_b.data(), pairs_.normal_stiffness.data()};
+  s.wall = {wall_pairs_.a.data(), wall_pairs_.b.data(), walls_.data(), p.position.data(), p.velocity.data(),
+            p.angular_velocity.data(), p.radius.data(), wall_params_.data(), wall_pairs_.history.data(),
+            wall_pairs_.force.data(), wall_pairs_.torque_a.data(), wall_pairs_.normal_stiffness.data()};
+  s.gather = {adjacency_.b_offset.data(), adjacency_.b_entry.data(), adjacency_.first.data(), wall_first_.data(),
+              pairs_.force.data(), pairs_.torque_a.data(), pairs_.torque_b.data(), wall_pairs_.force.data(),
+              wall_pairs_.torque_a.data(), wall_pairs_.normal_stiffness.data(), p.force.data(), p.torque.data()};
+  s.integrate = {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.force.data(), p.torque.data(),
+                 p.mass.data(), p.inertia.data(), p.radius.data(), p.flags.data(), position_at_build_.data(),
+                 settings_.gravity, dt_, settings_.local_damping};
+  s.dt = dt_;
+  return s;
+}
+
 template <Rolling R>
 void Solver::compute_pair_forces() {
   // The contacts of a thread's rows [lo, hi) are the contiguous range first[lo] .. first[hi]
-  // (the list is sorted by (a, b)). They are taken in chunks: a first pass finds the touching
-  // ones (and clears the history of those that stopped touching), a second runs the law on
-  // those only, so the law's loop has no data-dependent branch on contact state. Each contact
-  // writes only its own slot: race-free, the same for any thread count.
+  // (the list is sorted by (a, b)); pair_entries screens them for touching and runs the law
+  // on the touching ones, W at a time. Each contact writes only its own slot: race-free, the
+  // same for any thread count.
   const Index n = particles_.size();
   const Index nc = pairs_.size();
-  const ParticleSet& p = particles_;
   const Index* const first = adjacency_.first.data();
-  const Index* const pair_a = pairs_.a.data();
-  const Index* const pair_b = pairs_.b.data();
-  const Vec3* const position = p.position.data();
-  const double* const radius = p.radius.data();
-  ContactHistory* const history = pairs_.history.data();
-  Vec3* const force = pairs_.force.data();
-  Vec3* const torque_a = pairs_.torque_a.data();
-  Vec3* const torque_b = pairs_.torque_b.data();
-  double* const stiffness = pairs_.normal_stiffness.data();
-  const PairArrays arrays{pair_a, pair_b, position, p.velocity.data(), p.angular_velocity.data(), radius,
-                          pair_params_.data(), history, force, torque_a, torque_b, stiffness};
-  const double dt = dt_;
-#if FEDEM_PAIR_AVX2
-  const auto chunk = wide_lanes_ ? &pair_chunk_avx2<R> : &pair_chunk_portable<R>;
-#else
-  const auto chunk = &pair_chunk_portable<R>;
-#endif
+  const StepArrays s = step_arrays();
   double max_ratio = 0.0;
   Index touching = 0;
 #pragma omp parallel reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMinContacts)
@@ -398,34 +241,12 @@ void Solver::compute_pair_forces() {
 #else
     const auto [lo, hi] = balanced_rows(first, n, 0, 1);
 #endif
-    constexpr Index kChunk = 256;
-    Index active[kChunk], ended[kChunk];
-    for (Index c0 = first[lo]; c0 < first[hi]; c0 += kChunk) {
-      const Index c1 = std::min(c0 + kChunk, first[hi]);
-      Index m = 0, e = 0;
-      for (Index c = c0; c < c1; ++c) {
-        const auto k = static_cast<std::size_t>(c);
-        const auto i = static_cast<std::size_t>(pair_a[k]), j = static_cast<std::size_t>(pair_b[k]);
-        const double reach = radius[i] + radius[j];
-        const int touch = !((position[i] - position[j]).squaredNorm() >= reach * reach);
-        active[m] = c;
-        m += touch;
-        ended[e] = c;
-        e += (1 - touch) & static_cast<int>(stiffness[k] != 0.0);
-      }
-      // Not touching any more: the contact ends and forgets its history (the outputs of one
-      // that ended earlier are already zero).
-      for (Index q = 0; q < e; ++q) {
-        const auto k = static_cast<std::size_t>(ended[q]);
-        history[k] = ContactHistory{};
-        force[k].setZero();
-        torque_a[k].setZero();
-        torque_b[k].setZero();
-        stiffness[k] = 0.0;
-      }
-      touching += m;
-      if (m > 0) chunk(arrays, active, m, dt, max_ratio);
-    }
+#if FEDEM_PAIR_AVX2
+    if (wide_lanes_) pair_entries_avx2<R>(s.pair, first[lo], first[hi], s.dt, max_ratio, touching);
+    else pair_entries_portable<R>(s.pair, first[lo], first[hi], s.dt, max_ratio, touching);
+#else
+    pair_entries_portable<R>(s.pair, first[lo], first[hi], s.dt, max_ratio, touching);
+#endif
   }
   stats_.max_overlap_ratio = max_ratio;
   stats_.pair_contacts = touching;
@@ -434,66 +255,25 @@ void Solver::compute_pair_forces() {
 template <Rolling R, bool Finite>
 void Solver::compute_wall_forces() {
   const Index nc = wall_pairs_.size();
-  const ParticleSet& p = particles_;
-  const double dt = dt_;
+  const StepArrays s = step_arrays();
   double max_ratio = stats_.max_overlap_ratio;
   Index touching = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_ratio) reduction(+ : touching) if (nc > kParallelMinContacts)
-  for (Index c = 0; c < nc; ++c) {
-    const auto k = static_cast<std::size_t>(c);
-    const auto i = static_cast<std::size_t>(wall_pairs_.a[k]);
-    const Wall& w = walls_[static_cast<std::size_t>(wall_pairs_.b[k])];
-    const double r = p.radius[i];
-    const double dw = w.distance(p.position[i]);
-    Vec3 n = w.normal;
-    double overlap = r - dw;
-    if constexpr (Finite) {
-      // Finite wall: contact with the nearest point of its rectangle (the face, or its rim when
-      // the centre projects outside); a centre behind the plane does not touch (wall.hpp).
-      if (w.finite()) {
-        const Vec3 g = w.from_nearest_point(p.position[i]);
-        const double gn = g.norm();
-        overlap = dw > 0.0 ? r - gn : 0.0;
-        if (overlap > 0.0) n = g / gn;
-      }
-    }
-    if (overlap <= 0.0) {
-      if (wall_pairs_.normal_stiffness[k] != 0.0) {
-        wall_pairs_.history[k] = ContactHistory{};
-        wall_pairs_.force[k].setZero();
-        wall_pairs_.torque_a[k].setZero();
-        wall_pairs_.normal_stiffness[k] = 0.0;
-      }
-      continue;
-    }
-    const Vec3 arm_a = -(r - 0.5 * overlap) * n;
-    const Vec3& wa = p.angular_velocity[i];
-    ContactGeometry g;
-    g.normal = n;
-    g.overlap = overlap;
-    g.relative_velocity = p.velocity[i] + wa.cross(arm_a) - w.velocity;
-    g.relative_spin = wa;
-    g.mean_spin_normal = 0.5 * wa.dot(n);
-    g.mean_radius = r;  // the wall takes the particle's radius (see Wall)
-    const ContactParameters& cp = wall_params_[k];
-    const ContactResponse out = contact_law<R>(g, cp, wall_pairs_.history[k], dt);
-    wall_pairs_.force[k] = out.force;
-    wall_pairs_.torque_a[k] = arm_a.cross(out.force) + out.moment;
-    wall_pairs_.normal_stiffness[k] = cp.kn;
-    max_ratio = std::max(max_ratio, overlap / r);
-    ++touching;
-  }
+  for (Index c = 0; c < nc; ++c) touching += wall_contact<R, Finite>(s.wall, static_cast<std::size_t>(c), s.dt, max_ratio);
   stats_.max_overlap_ratio = max_ratio;
   stats_.wall_contacts = touching;
+  wall_totals();
+}
 
+void Solver::wall_totals() {
   // Wall totals, serial in contact order: wall contacts are a surface layer, few beside the
-  // pairs. (The particles' share is added per particle in gather_forces.)
+  // pairs. (The particles' share is added per particle when their contacts are summed.)
   for (Wall& w : walls_) {
     w.force.setZero();
     w.contact_stiffness = 0.0;
     w.contact_count = 0;
   }
-  for (Index c = 0; c < nc; ++c) {
+  for (Index c = 0; c < wall_pairs_.size(); ++c) {
     const auto k = static_cast<std::size_t>(c);
     if (wall_pairs_.normal_stiffness[k] <= 0.0) continue;
     Wall& w = walls_[static_cast<std::size_t>(wall_pairs_.b[k])];
@@ -503,41 +283,11 @@ void Solver::compute_wall_forces() {
   }
 }
 
-/// Particle i's resultant, its contacts summed in contact order (race-free, deterministic):
-/// first those where it is B (they precede its own row in the (a, b)-sorted list), then its
-/// row as A, then its wall contacts.
-[[gnu::always_inline]] inline void Solver::gather_particle(std::size_t i, Vec3& f, Vec3& t) const {
-  f = Vec3::Zero();
-  t = Vec3::Zero();
-  const Index* const b_entry = adjacency_.b_entry.data();
-  for (Index e = adjacency_.b_offset[i]; e < adjacency_.b_offset[i + 1]; ++e) {
-    const auto c = static_cast<std::size_t>(b_entry[e]);
-    f -= pairs_.force[c];
-    t += pairs_.torque_b[c];
-  }
-  for (Index c = adjacency_.first[i]; c < adjacency_.first[i + 1]; ++c) {
-    const auto k = static_cast<std::size_t>(c);
-    f += pairs_.force[k];
-    t += pairs_.torque_a[k];
-  }
-  for (Index c = wall_first_[i]; c < wall_first_[i + 1]; ++c) {
-    const auto k = static_cast<std::size_t>(c);
-    if (wall_pairs_.normal_stiffness[k] <= 0.0) continue;
-    f += wall_pairs_.force[k];
-    t += wall_pairs_.torque_a[k];
-  }
-}
-
 void Solver::gather_forces() {
   const Index n = particles_.size();
+  const StepArrays s = step_arrays();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (Index ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    Vec3 f, t;
-    gather_particle(i, f, t);
-    particles_.force[i] = f;
-    particles_.torque[i] = t;
-  }
+  for (Index ii = 0; ii < n; ++ii) gather_particle(s.gather, static_cast<std::size_t>(ii));
 }
 
 void Solver::compute_contact_forces() {
@@ -558,65 +308,38 @@ void Solver::compute_forces() {
   gather_forces();
 }
 
-/// Cundall-damped leapfrog of particle i under the resultant contact force f and moment t
-/// (gravity added here); updates the step's reductions.
-[[gnu::always_inline]] inline void Solver::integrate_particle(std::size_t i, const Vec3& f_contact, const Vec3& t, StepChecks& checks) {
-  ParticleSet& p = particles_;
-  const double dt = dt_;
-  const double lambda = settings_.local_damping;
-  if (p.flags[i] & kFixed) {  // kinematic: moves with its prescribed velocity
-    p.position[i] += dt * p.velocity[i];
-  } else {
-    const double inv_m = 1.0 / p.mass[i];
-    const double inv_i = 1.0 / p.inertia[i];
-    const Vec3 f = f_contact + p.mass[i] * settings_.gravity;
-    const Vec3 v_mid = p.velocity[i] + (0.5 * dt * inv_m) * f;
-    p.velocity[i] += (dt * inv_m) * damp(f, v_mid, lambda);
-    const Vec3 w_mid = p.angular_velocity[i] + (0.5 * dt * inv_i) * t;
-    p.angular_velocity[i] += (dt * inv_i) * damp(t, w_mid, lambda);
-    p.position[i] += dt * p.velocity[i];
-  }
-  const double v2 = p.velocity[i].squaredNorm();
-  checks.bad |= !std::isfinite(v2 + p.position[i].squaredNorm() + p.angular_velocity[i].squaredNorm());
-  checks.max_step_ratio = std::max(checks.max_step_ratio, std::sqrt(v2) * dt / p.radius[i]);
-  checks.max_travel2 = std::max(checks.max_travel2, (p.position[i] - position_at_build_[i]).squaredNorm());
-}
-
-void Solver::integrate() {
+template <bool Gather>
+void Solver::integrate_all() {
   const Index n = particles_.size();
+  const StepArrays s = step_arrays();
   double max_travel2 = max_travel2_, max_step_ratio = 0.0;
   int bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_travel2, max_step_ratio) reduction(| : bad) if (n > kParallelMin)
-  for (Index ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    StepChecks checks{max_travel2, max_step_ratio, bad};
-    integrate_particle(i, particles_.force[i], particles_.torque[i], checks);
-    max_travel2 = checks.max_travel2;
-    max_step_ratio = checks.max_step_ratio;
-    bad = checks.bad;
+#pragma omp parallel reduction(max : max_travel2, max_step_ratio) reduction(| : bad) if (n > kParallelMin)
+  {
+#ifdef _OPENMP
+    const auto [lo, hi] = particle_share(n, omp_get_thread_num(), omp_get_num_threads());
+#else
+    const auto [lo, hi] = particle_share(n, 0, 1);
+#endif
+    StepTotals t;
+    t.max_travel2 = max_travel2;
+    t.max_step_ratio = max_step_ratio;
+#if FEDEM_PAIR_AVX2
+    if (wide_lanes_) integrate_range_avx2<Gather>(s, lo, hi, t);
+    else integrate_range_portable<Gather>(s, lo, hi, t);
+#else
+    integrate_range_portable<Gather>(s, lo, hi, t);
+#endif
+    max_travel2 = t.max_travel2;
+    max_step_ratio = t.max_step_ratio;
+    bad = t.bad;
   }
   finish_step({max_travel2, max_step_ratio, bad});
 }
 
-void Solver::gather_and_integrate() {
-  const Index n = particles_.size();
-  double max_travel2 = max_travel2_, max_step_ratio = 0.0;
-  int bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_travel2, max_step_ratio) reduction(| : bad) if (n > kParallelMin)
-  for (Index ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    Vec3 f, t;
-    gather_particle(i, f, t);
-    particles_.force[i] = f;
-    particles_.torque[i] = t;
-    StepChecks checks{max_travel2, max_step_ratio, bad};
-    integrate_particle(i, f, t, checks);
-    max_travel2 = checks.max_travel2;
-    max_step_ratio = checks.max_step_ratio;
-    bad = checks.bad;
-  }
-  finish_step({max_travel2, max_step_ratio, bad});
-}
+// The leapfrog of every particle under particles().force / torque (the caller may have added
+// forces of its own since compute_forces()).
+void Solver::integrate() { integrate_all<false>(); }
 
 void Solver::finish_step(const StepChecks& checks) {
   max_travel2_ = checks.max_travel2;
@@ -658,11 +381,11 @@ void Solver::advance_walls() {
 }
 
 void Solver::step() {
-  // compute_forces() + integrate() with the per-particle gather fused into the integration
-  // (one pass over the particles instead of two; the same operations in the same order).
+  // compute_forces() + integrate() with the per-particle sum fused into the integration (one
+  // pass over the particles instead of two; the same operations in the same order).
   begin_step();
   compute_contact_forces();
-  gather_and_integrate();
+  integrate_all<true>();
   advance_walls();
 }
 

@@ -39,6 +39,9 @@ struct ContactStatistics {
 };
 
 struct SolverState;  // fedem/de/solver_state.hpp
+namespace detail {
+struct StepArrays;  // src/de/step_kernels.hpp
+}
 
 class Solver {
  public:
@@ -113,10 +116,10 @@ class Solver {
   template <Rolling R> void compute_pair_forces();
   template <Rolling R, bool Finite> void compute_wall_forces();  // Finite: some wall has an extent
   void compute_contact_forces();
-  void gather_particle(std::size_t i, Vec3& f, Vec3& t) const;
+  void wall_totals();
   void gather_forces();
-  void integrate_particle(std::size_t i, const Vec3& f_contact, const Vec3& t, StepChecks& checks);
-  void gather_and_integrate();
+  template <bool Gather> void integrate_all();  // Gather: sum each particle's contacts first
+  detail::StepArrays step_arrays();
   void finish_step(const StepChecks& checks);
   void rebuild_neighbors();
   void update_contact_parameters();

@@ -1,0 +1,470 @@
+#pragma once
+/// The DE step's kernels (private to src/de): the particle-pair contacts on packs of contacts
+/// (contact_law_lanes.hpp), wall contacts, the per-particle sum of contact forces and the
+/// Cundall-damped leapfrog on packs of particles, and a thread's share of a fused step. Every
+/// lane performs the scalar operations in the scalar order, so results are bitwise those of
+/// the one-at-a-time forms and independent of the lane count and the thread count.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+#include "fedem/core/lanes.hpp"
+#include "fedem/core/types.hpp"
+#include "fedem/de/contact_law.hpp"
+#include "fedem/de/contact_law_lanes.hpp"
+#include "fedem/de/particles.hpp"
+#include "fedem/de/wall.hpp"
+
+// x86-64 with GCC or Clang: the pair kernel also has an AVX2 form, picked at run time.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX2__)
+#define FEDEM_PAIR_AVX2 1
+#else
+#define FEDEM_PAIR_AVX2 0
+#endif
+// The kernels' packs are passed only to always-inlined functions (lanes.hpp): none crosses a
+// call boundary, so GCC's note that 32-byte packs change the calling convention without AVX
+// does not apply (it is raised where templates are instantiated, at the end of the file).
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace fedem::de::detail {
+/// Lanes of the kernels built with the build's own instructions: 2 (SSE2, the portable x86-64
+/// build), 4 when the build targets AVX.
+#if defined(__AVX__)
+constexpr int kPortableLanes = 4;
+#else
+constexpr int kPortableLanes = 2;
+#endif
+}  // namespace fedem::de::detail
+
+namespace fedem::de::detail {
+
+/// Packs of base[idx[l]] (or of its member `field`), one lane per index, built in registers.
+template <class D, class T, std::size_t... L>
+[[gnu::always_inline]] inline D gather(const T* base, const std::size_t* idx, std::index_sequence<L...>) {
+  return D{base[idx[L]]...};
+}
+template <class D, class S, class T, std::size_t... L>
+[[gnu::always_inline]] inline D gather(const S* base, T S::*field, const std::size_t* idx, std::index_sequence<L...>) {
+  return D{(base[idx[L]].*field)...};
+}
+template <class D, std::size_t... L>
+[[gnu::always_inline]] inline lanes::V3<D> gather3(const Vec3* base, const std::size_t* idx, std::index_sequence<L...>) {
+  return {D{base[idx[L]].x()...}, D{base[idx[L]].y()...}, D{base[idx[L]].z()...}};
+}
+template <class D, class S, std::size_t... L>
+[[gnu::always_inline]] inline lanes::V3<D> gather3(const S* base, Vec3 S::*field, const std::size_t* idx,
+                                                   std::index_sequence<L...>) {
+  return {D{(base[idx[L]].*field).x()...}, D{(base[idx[L]].*field).y()...}, D{(base[idx[L]].*field).z()...}};
+}
+
+/// Lane l of a pack of 3-vectors into a Vec3.
+template <class D>
+[[gnu::always_inline]] inline void scatter3(Vec3& out, int l, const lanes::V3<D>& a) {
+  out = Vec3(a.x[l], a.y[l], a.z[l]);
+}
+
+/// What the pair kernel reads and writes (the solver's arrays).
+struct PairArrays {
+  const Index* a;
+  const Index* b;
+  const Vec3* position;
+  const Vec3* velocity;
+  const Vec3* spin;
+  const double* radius;
+  const ContactParameters* params;
+  ContactHistory* history;
+  Vec3* force;
+  Vec3* torque_a;
+  Vec3* torque_b;
+  double* stiffness;
+};
+
+/// The pair contacts k[0..W) (touching), one per lane: geometry, law, outputs. Lane for lane the
+/// operations of the scalar form (contact point at the middle of the overlap, arms from the
+/// centres, moment of the force about each centre), so results are bitwise the scalar ones.
+/// All inputs are gathered before any output is written, so a lane may repeat another's contact.
+template <Rolling R, int W>
+[[gnu::always_inline]] inline void pair_contacts_lanes(const PairArrays& s, const Index* k, double dt_scalar,
+                                                       typename lanes::Pack<W>::D& max_ratio) {
+  using D = typename lanes::Pack<W>::D;
+  using lanes::V3;
+  constexpr auto lane = std::make_index_sequence<W>{};
+  std::size_t c[W], i[W], j[W];
+  for (int l = 0; l < W; ++l) {
+    c[l] = static_cast<std::size_t>(k[l]);
+    i[l] = static_cast<std::size_t>(s.a[c[l]]);
+    j[l] = static_cast<std::size_t>(s.b[c[l]]);
+  }
+  const V3<D> xi = gather3<D>(s.position, i, lane), xj = gather3<D>(s.position, j, lane);
+  const V3<D> vi = gather3<D>(s.velocity, i, lane), vj = gather3<D>(s.velocity, j, lane);
+  const V3<D> wa = gather3<D>(s.spin, i, lane), wb = gather3<D>(s.spin, j, lane);
+  const D ri = gather<D>(s.radius, i, lane), rj = gather<D>(s.radius, j, lane);
+  const ContactParametersLanes<D> cp{gather<D>(s.params, &ContactParameters::kn, c, lane),
+                                     gather<D>(s.params, &ContactParameters::kt, c, lane),
+                                     gather<D>(s.params, &ContactParameters::friction, c, lane),
+                                     gather<D>(s.params, &ContactParameters::kr, c, lane),
+                                     gather<D>(s.params, &ContactParameters::rolling_limit, c, lane)};
+  ContactHistoryLanes<D> h;
+  h.shear_force = gather3<D>(s.history, &ContactHistory::shear_force, c, lane);
+  if constexpr (R == Rolling::kOn) h.rolling_angle = gather3<D>(s.history, &ContactHistory::rolling_angle, c, lane);
+  h.normal = gather3<D>(s.history, &ContactHistory::normal, c, lane);
+  const D dt = D{} + dt_scalar;
+  const V3<D> d = xi - xj;
+  const D dist2 = lanes::squared_norm(d);
+  const D reach = ri + rj;
+  // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
+  // threshold; the guard keeps that case finite so it reports instead of making NaNs.
+  const D root = lanes::sqrt(dist2);
+  const D inv_dist = 1.0 / lanes::select(root < 1e-300, D{} + 1e-300, root);  // std::max(root, 1e-300)
+  const D dist = dist2 * inv_dist;
+  ContactGeometryLanes<D> g;
+  g.normal = inv_dist * d;  // from B (j) to A (i)
+  g.overlap = reach - dist;
+  const V3<D> arm_a = (-(ri - 0.5 * g.overlap)) * g.normal;  // contact point − x_A
+  const V3<D> arm_b = (rj - 0.5 * g.overlap) * g.normal;     // contact point − x_B
+  g.relative_velocity = (vi + lanes::cross(wa, arm_a)) - (vj + lanes::cross(wb, arm_b));
+  g.relative_spin = wa - wb;
+  g.mean_spin_normal = 0.5 * lanes::dot(wa + wb, g.normal);
+  V3<D> f, m;
+  contact_law_lanes<R>(g, cp, h, dt, f, m);
+  const V3<D> ta = lanes::cross(arm_a, f) + m;
+  const V3<D> tb = lanes::cross(arm_b, -f) - m;
+  const D ratio = g.overlap / lanes::select(rj < ri, rj, ri);  // overlap / std::min(ri, rj)
+  max_ratio = lanes::select(max_ratio < ratio, ratio, max_ratio);  // std::max(max_ratio, ratio)
+  for (int l = 0; l < W; ++l) {
+    ContactHistory& hc = s.history[c[l]];
+    scatter3(hc.shear_force, l, h.shear_force);
+    if constexpr (R == Rolling::kOn) scatter3(hc.rolling_angle, l, h.rolling_angle);
+    scatter3(hc.normal, l, h.normal);
+    scatter3(s.force[c[l]], l, f);
+    scatter3(s.torque_a[c[l]], l, ta);
+    scatter3(s.torque_b[c[l]], l, tb);
+    s.stiffness[c[l]] = cp.kn[l];
+  }
+}
+
+/// The touching pair contacts active[0..m), W at a time (a short last group repeats its last
+/// contact); max_ratio takes the largest overlap / min(r_A, r_B).
+template <Rolling R, int W>
+[[gnu::always_inline]] inline void pair_chunk(const PairArrays& s, const Index* active, Index m, double dt,
+                                              double& max_ratio) {
+  typename lanes::Pack<W>::D ratio{};
+  for (Index q = 0; q < m; q += W) {
+    Index k[W];
+    for (int l = 0; l < W; ++l) k[l] = active[std::min(q + l, m - 1)];
+    pair_contacts_lanes<R, W>(s, k, dt, ratio);
+  }
+  for (int l = 0; l < W; ++l) max_ratio = std::max(max_ratio, ratio[l]);
+}
+
+/// What the integration reads and writes (the solver's arrays and settings).
+struct IntegrateArrays {
+  Vec3* position;
+  Vec3* velocity;
+  Vec3* spin;
+  const Vec3* force;   // resultant contact force [N]
+  const Vec3* torque;  // resultant contact moment [N m]
+  const double* mass;
+  const double* inertia;
+  const double* radius;
+  const std::uint8_t* flags;
+  const Vec3* position_at_build;
+  Vec3 gravity;
+  double dt, lambda;
+};
+
+/// Reductions of the integration, one per lane.
+template <int W>
+struct StepChecksLanes {
+  typename lanes::Pack<W>::D max_travel2, max_step_ratio;
+  typename lanes::Pack<W>::M bad;
+};
+
+/// sign(x) per lane: 1, −1 or 0, as sign().
+template <class D>
+[[gnu::always_inline]] inline D sign_lanes(const D& x) {
+  return lanes::select(x > 0.0, D{} + 1.0, lanes::select(x < 0.0, D{} - 1.0, D{}));
+}
+
+/// Cundall local damping per component, F_i − λ |F_i| sign(v_i) (DESIGN appendix), as damp().
+template <class D>
+[[gnu::always_inline]] inline lanes::V3<D> damp_lanes(const lanes::V3<D>& f, const lanes::V3<D>& v, double lambda) {
+  return {f.x - lambda * lanes::abs(f.x) * sign_lanes(v.x), f.y - lambda * lanes::abs(f.y) * sign_lanes(v.y),
+          f.z - lambda * lanes::abs(f.z) * sign_lanes(v.z)};
+}
+
+/// 1 in the lanes of fixed particles, 0 in the others.
+template <class D, std::size_t... L>
+[[gnu::always_inline]] inline D fixed_lanes(const std::uint8_t* flags, const std::size_t* idx, std::index_sequence<L...>) {
+  return D{((flags[idx[L]] & kFixed) ? 1.0 : 0.0)...};
+}
+
+/// Cundall-damped leapfrog of particles idx[0..W) (one per lane) under their resultant
+/// contact force and moment (gravity added here); a fixed particle moves with its prescribed
+/// velocity. Lane for lane the scalar update's operations, so results are bitwise the same.
+template <int W>
+[[gnu::always_inline]] inline void integrate_lanes(const IntegrateArrays& s, const std::size_t* idx,
+                                                   StepChecksLanes<W>& checks) {
+  using D = typename lanes::Pack<W>::D;
+  using lanes::V3;
+  constexpr auto lane = std::make_index_sequence<W>{};
+  const V3<D> x = gather3<D>(s.position, idx, lane), v = gather3<D>(s.velocity, idx, lane);
+  const V3<D> w = gather3<D>(s.spin, idx, lane);
+  const V3<D> f_contact = gather3<D>(s.force, idx, lane), t = gather3<D>(s.torque, idx, lane);
+  const D m = gather<D>(s.mass, idx, lane), inertia = gather<D>(s.inertia, idx, lane);
+  const auto fixed = fixed_lanes<D>(s.flags, idx, lane) != 0.0;
+  const double dt = s.dt;
+  const D inv_m = 1.0 / m;
+  const D inv_i = 1.0 / inertia;
+  const V3<D> f = f_contact + V3<D>{m * s.gravity.x(), m * s.gravity.y(), m * s.gravity.z()};
+  const V3<D> v_mid = v + ((0.5 * dt) * inv_m) * f;
+  const V3<D> v_free = v + (dt * inv_m) * damp_lanes(f, v_mid, s.lambda);
+  const V3<D> w_mid = w + ((0.5 * dt) * inv_i) * t;
+  const V3<D> w_free = w + (dt * inv_i) * damp_lanes(t, w_mid, s.lambda);
+  const V3<D> v_new = lanes::select(fixed, v, v_free);
+  const V3<D> w_new = lanes::select(fixed, w, w_free);
+  const V3<D> x_new = x + (D{} + dt) * v_new;
+  for (int l = 0; l < W; ++l) {
+    scatter3(s.position[idx[l]], l, x_new);
+    scatter3(s.velocity[idx[l]], l, v_new);
+    scatter3(s.spin[idx[l]], l, w_new);
+  }
+  const D v2 = lanes::squared_norm(v_new);
+  const D state = (v2 + lanes::squared_norm(x_new)) + lanes::squared_norm(w_new);
+  checks.bad |= ~(lanes::abs(state) <= std::numeric_limits<double>::max());  // not finite
+  const D ratio = lanes::sqrt(v2) * dt / gather<D>(s.radius, idx, lane);
+  checks.max_step_ratio = lanes::select(checks.max_step_ratio < ratio, ratio, checks.max_step_ratio);
+  const D travel2 = lanes::squared_norm(x_new - gather3<D>(s.position_at_build, idx, lane));
+  checks.max_travel2 = lanes::select(checks.max_travel2 < travel2, travel2, checks.max_travel2);
+}
+
+/// What the wall-contact kernel reads and writes.
+struct WallArrays {
+  const Index* a;  // particle
+  const Index* b;  // wall
+  const Wall* walls;
+  const Vec3* position;
+  const Vec3* velocity;
+  const Vec3* spin;
+  const double* radius;
+  const ContactParameters* params;
+  ContactHistory* history;
+  Vec3* force;
+  Vec3* torque_a;
+  double* stiffness;
+};
+
+/// Wall contact k: geometry, law, outputs (cleared when it does not touch). Returns 1 if it
+/// touches; max_ratio takes its overlap / r.
+template <Rolling R, bool Finite>
+[[gnu::always_inline]] inline int wall_contact(const WallArrays& s, std::size_t k, double dt, double& max_ratio) {
+  const auto i = static_cast<std::size_t>(s.a[k]);
+  const Wall& w = s.walls[static_cast<std::size_t>(s.b[k])];
+  const double r = s.radius[i];
+  const double dw = w.distance(s.position[i]);
+  Vec3 n = w.normal;
+  double overlap = r - dw;
+  if constexpr (Finite) {
+    // Finite wall: contact with the nearest point of its rectangle (the face, or its rim when
+    // the centre projects outside); a centre behind the plane does not touch (wall.hpp).
+    if (w.finite()) {
+      const Vec3 g = w.from_nearest_point(s.position[i]);
+      const double gn = g.norm();
+      overlap = dw > 0.0 ? r - gn : 0.0;
+      if (overlap > 0.0) n = g / gn;
+    }
+  }
+  if (overlap <= 0.0) {
+    if (s.stiffness[k] != 0.0) {
+      s.history[k] = ContactHistory{};
+      s.force[k].setZero();
+      s.torque_a[k].setZero();
+      s.stiffness[k] = 0.0;
+    }
+    return 0;
+  }
+  const Vec3 arm_a = -(r - 0.5 * overlap) * n;
+  const Vec3& wa = s.spin[i];
+  ContactGeometry g;
+  g.normal = n;
+  g.overlap = overlap;
+  g.relative_velocity = s.velocity[i] + wa.cross(arm_a) - w.velocity;
+  g.relative_spin = wa;
+  g.mean_spin_normal = 0.5 * wa.dot(n);
+  g.mean_radius = r;  // the wall takes the particle's radius (see Wall)
+  const ContactParameters& cp = s.params[k];
+  const ContactResponse out = contact_law<R>(g, cp, s.history[k], dt);
+  s.force[k] = out.force;
+  s.torque_a[k] = arm_a.cross(out.force) + out.moment;
+  s.stiffness[k] = cp.kn;
+  max_ratio = std::max(max_ratio, overlap / r);
+  return 1;
+}
+
+/// What the per-particle sum of contact forces reads and writes.
+struct GatherArrays {
+  const Index* b_offset;  // contacts where i is B: b_entry[b_offset[i] .. b_offset[i + 1])
+  const Index* b_entry;
+  const Index* first;       // i's row as A
+  const Index* wall_first;  // i's wall contacts
+  const Vec3* pair_force;
+  const Vec3* torque_a;
+  const Vec3* torque_b;
+  const Vec3* wall_force;
+  const Vec3* wall_torque;
+  const double* wall_stiffness;
+  Vec3* force;   // out: resultant contact force [N]
+  Vec3* torque;  // out: resultant contact moment [N m]
+};
+
+/// Particle i's resultant, its contacts summed in contact order (race-free, deterministic):
+/// first those where it is B (they precede its own row in the (a, b)-sorted list), then its
+/// row as A, then its wall contacts.
+[[gnu::always_inline]] inline void gather_particle(const GatherArrays& s, std::size_t i) {
+  Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+  for (Index e = s.b_offset[i]; e < s.b_offset[i + 1]; ++e) {
+    const auto c = static_cast<std::size_t>(s.b_entry[e]);
+    f -= s.pair_force[c];
+    t += s.torque_b[c];
+  }
+  for (Index c = s.first[i]; c < s.first[i + 1]; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    f += s.pair_force[k];
+    t += s.torque_a[k];
+  }
+  for (Index c = s.wall_first[i]; c < s.wall_first[i + 1]; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    if (s.wall_stiffness[k] <= 0.0) continue;
+    f += s.wall_force[k];
+    t += s.wall_torque[k];
+  }
+  s.force[i] = f;
+  s.torque[i] = t;
+}
+
+/// Contacts of the pair list [c0, c1): screened for touching (branch-free), the ones that
+/// stopped touching cleared, the touching ones run through the law W at a time.
+template <Rolling R, int W>
+[[gnu::always_inline]] inline void pair_entries(const PairArrays& s, Index c0, Index c1, double dt, double& max_ratio,
+                                                Index& touching) {
+  constexpr Index kChunk = 256;
+  Index active[kChunk], ended[kChunk];
+  for (Index b0 = c0; b0 < c1; b0 += kChunk) {
+    const Index b1 = std::min(b0 + kChunk, c1);
+    Index m = 0, e = 0;
+    for (Index c = b0; c < b1; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      const auto i = static_cast<std::size_t>(s.a[k]), j = static_cast<std::size_t>(s.b[k]);
+      const double reach = s.radius[i] + s.radius[j];
+      const int touch = !((s.position[i] - s.position[j]).squaredNorm() >= reach * reach);
+      active[m] = c;
+      m += touch;
+      ended[e] = c;
+      e += (1 - touch) & static_cast<int>(s.stiffness[k] != 0.0);
+    }
+    // Not touching any more: the contact ends and forgets its history (the outputs of one
+    // that ended earlier are already zero).
+    for (Index q = 0; q < e; ++q) {
+      const auto k = static_cast<std::size_t>(ended[q]);
+      s.history[k] = ContactHistory{};
+      s.force[k].setZero();
+      s.torque_a[k].setZero();
+      s.torque_b[k].setZero();
+      s.stiffness[k] = 0.0;
+    }
+    touching += m;
+    if (m > 0) pair_chunk<R, W>(s, active, m, dt, max_ratio);
+  }
+}
+
+/// Everything one step of a thread's share reads and writes.
+struct StepArrays {
+  PairArrays pair;
+  WallArrays wall;
+  GatherArrays gather;
+  IntegrateArrays integrate;
+  double dt;
+};
+
+/// What a thread's share of a pass reduces.
+struct StepTotals {
+  double max_ratio = 0.0;  // overlap / smaller radius, pair and wall contacts
+  Index pair_touching = 0, wall_touching = 0;
+  double max_travel2 = 0.0, max_step_ratio = 0.0;
+  int bad = 0;
+};
+
+/// Particles waiting for the leapfrog, W at a time.
+template <int W>
+struct IntegrateQueue {
+  std::size_t idx[W];
+  int size = 0;
+  StepChecksLanes<W> wide;
+  StepChecksLanes<1> one;
+
+  explicit IntegrateQueue(const StepTotals& t)
+      : wide{typename lanes::Pack<W>::D{} + t.max_travel2, typename lanes::Pack<W>::D{} + t.max_step_ratio, {}},
+        one{typename lanes::Pack<1>::D{} + t.max_travel2, typename lanes::Pack<1>::D{} + t.max_step_ratio, {}} {}
+  [[gnu::always_inline]] void push(const IntegrateArrays& s, std::size_t i) {
+    idx[size++] = i;
+    if (size == W) {
+      integrate_lanes<W>(s, idx, wide);
+      size = 0;
+    }
+  }
+  /// Integrates what is left and folds the lanes' reductions into t.
+  [[gnu::always_inline]] void finish(const IntegrateArrays& s, StepTotals& t) {
+    for (int q = 0; q < size; ++q) integrate_lanes<1>(s, &idx[q], one);
+    size = 0;
+    for (int l = 0; l < W; ++l) {
+      t.max_travel2 = std::max({t.max_travel2, wide.max_travel2[l], one.max_travel2[0]});
+      t.max_step_ratio = std::max({t.max_step_ratio, wide.max_step_ratio[l], one.max_step_ratio[0]});
+      t.bad |= static_cast<int>(wide.bad[l] != 0 || one.bad[0] != 0);
+    }
+  }
+};
+
+/// The leapfrog of particles [lo, hi), W at a time; with Gather, each particle's contacts are
+/// summed into its resultant first (one pass over the particles instead of two).
+template <int W, bool Gather>
+[[gnu::always_inline]] inline void integrate_range(const StepArrays& s, std::size_t lo, std::size_t hi, StepTotals& t) {
+  IntegrateQueue<W> queue(t);
+  for (std::size_t i = lo; i < hi; ++i) {
+    if constexpr (Gather) gather_particle(s.gather, i);
+    queue.push(s.integrate, i);
+  }
+  queue.finish(s.integrate, t);
+}
+
+// The kernels compiled with the build's instructions, and (x86-64) with AVX2 instructions,
+// four lanes, for CPUs that have them: bitwise the same results (the same IEEE operations lane
+// by lane, and no FMA: the target "avx2" alone does not enable FMA contraction).
+template <Rolling R>
+void pair_entries_portable(const PairArrays& s, Index c0, Index c1, double dt, double& max_ratio, Index& touching) {
+  pair_entries<R, kPortableLanes>(s, c0, c1, dt, max_ratio, touching);
+}
+template <bool Gather>
+void integrate_range_portable(const StepArrays& s, std::size_t lo, std::size_t hi, StepTotals& t) {
+  integrate_range<kPortableLanes, Gather>(s, lo, hi, t);
+}
+#if FEDEM_PAIR_AVX2
+template <Rolling R>
+__attribute__((target("avx2"))) void pair_entries_avx2(const PairArrays& s, Index c0, Index c1, double dt,
+                                                       double& max_ratio, Index& touching) {
+  pair_entries<R, 4>(s, c0, c1, dt, max_ratio, touching);
+}
+template <bool Gather>
+__attribute__((target("avx2"))) void integrate_range_avx2(const StepArrays& s, std::size_t lo, std::size_t hi,
+                                                          StepTotals& t) {
+  integrate_range<4, Gather>(s, lo, hi, t);
+}
+#endif
+
+/// Particles [lo, hi) of thread t of nt: contiguous, equal shares.
+inline std::pair<std::size_t, std::size_t> particle_share(Index n, int t, int nt) {
+  const auto at = [&](int k) { return static_cast<std::size_t>(static_cast<long long>(n) * k / nt); };
+  return {at(t), at(t + 1)};
+}
+
+}  // namespace fedem::de::detail
