@@ -66,6 +66,14 @@ template <class M, class D>
   return reinterpret_cast<D>((reinterpret_cast<M>(a) & cond) | (reinterpret_cast<M>(b) & ~cond));
 }
 
+/// Whether any lane of a mask is set.
+template <class M>
+[[gnu::always_inline]] inline bool any(const M& m) {
+  auto r = m[0];
+  for (unsigned l = 1; l < sizeof(M) / sizeof(r); ++l) r |= m[l];
+  return r != 0;
+}
+
 /// A 3-vector of packs: lane l holds one item's vector.
 template <class D>
 struct V3 {

@@ -46,7 +46,9 @@ template <class D>
   const D r2 = squared_norm(r);
   const D s = squared_norm(t) / r2;  // lanes with r2 = 0 are replaced by zero below
   const D one = D{} + 1.0;
-  const D scale = select(abs(s - one) < 1e-6, 0.5 * (one + s), lanes::sqrt(s));
+  const auto large = ~(abs(s - one) < 1e-6);
+  D scale = 0.5 * (one + s);
+  if (any(large)) scale = select(large, lanes::sqrt(s), scale);  // rare: a new contact, a fast turn
   return select(r2 == 0.0, V3<D>{D{}, D{}, D{}}, scale * r);
 }
 
@@ -64,7 +66,9 @@ template <Rolling R, class D>
   V3<D> ft = rotate_tangent_lanes(h.shear_force, axis, n) - (p.kt * dt) * vt;
   const D ft_max = p.friction * fn;
   const D ft2 = squared_norm(ft);
-  ft = select(ft2 > ft_max * ft_max, ft_max / lanes::sqrt(ft2), one) * ft;  // × 1 is exact
+  // Lanes that do not slide keep ft (the skipped × 1 would be exact); most groups have none.
+  const auto sliding = ft2 > ft_max * ft_max;
+  if (any(sliding)) ft = select(sliding, ft_max / lanes::sqrt(ft2), one) * ft;
   h.shear_force = ft;
   h.normal = n;
   force = fn * n + ft;
@@ -76,8 +80,10 @@ template <Rolling R, class D>
     const D m_max = p.rolling_limit * fn;
     const D m2 = squared_norm(m);
     const auto capped = m2 > m_max * m_max;
-    m = select(capped, m_max / lanes::sqrt(m2), one) * m;
-    theta = select(capped, select(p.kr > 0.0, (-m) / p.kr, V3<D>{D{}, D{}, D{}}), theta);
+    if (any(capped)) {
+      m = select(capped, m_max / lanes::sqrt(m2), one) * m;
+      theta = select(capped, select(p.kr > 0.0, (-m) / p.kr, V3<D>{D{}, D{}, D{}}), theta);
+    }
     h.rolling_angle = theta;
     moment = m;
   }
