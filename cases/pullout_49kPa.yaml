@@ -20,15 +20,19 @@
 # Chosen where the paper is silent (reasons in place): η_r = 0.1 (rolling limit); the pullout
 # rate in simulated time (5 cm/s: the experiment's 1 mm/min would take 10^8 steps; each 2.5 mm
 # increment is held until both domains converge, so the rate only sets how far from
-# equilibrium the pull runs); FE substeps n = 10 with relaxation masses; servo gain γ = 0.3.
+# equilibrium the pull runs); servo gain γ = 0.3; one DE step per FE step (n = 1, below).
 # Convergence of every stage: DE unbalanced-force ratio 0.01, servo stress error 2 %, FE residual
-# ratio 1e-3 (the schema's default is 1e-4). Measured on cases/ci/pullout_49kPa.yaml (same sample):
-# 1e-3 instead of 1e-4 halves the DE steps (96,000 against 195,000) and moves the stage-end
-# pullout forces by 2.9 % at 2.5 mm and 1.5 % at 5 mm, far inside the scatter between samples.
-# Not looser: with 2e-3 (session 4, this case, 2 threads) the pulls to 2.5 and 5 mm ended sooner
-# (17,000 and 11,000 steps against 20,000 and 15,000), but the pull to 7.5 mm then stalled with
-# the FE residual at 4.8e-3 to its 100,000-step limit (19,000 steps at 1e-3): what ends a hold is
-# the grid's slow creep, and a looser start can leave it creeping longer.
+# ratio 1e-3 (the schema's default is 1e-4). Measured on cases/ci/pullout_49kPa.yaml (same sample,
+# n = 1): tightening to FE residual 1e-4 and unbalanced force 1e-3 doubles the DE steps (57,000
+# against 29,000) and moves the stage-end forces by 0.3 % at 2.5 mm and 2.8 % at 5 mm, far inside
+# the scatter between samples. Past the peak the grid slides: the FE residual then stays at the
+# level of the contact noise (0.4-2.5 %, measured at 15-20 mm) while the held force creeps down
+# (15 mm: 37.2 to 29.7 kN/m over a 100,000-step hold, about 1 % per 10,000 steps), so a pull
+# stage also ends when the clamp force changed by less than 1 % over the last 5000 steps with the
+# DE converged (tolerances.clamp_force_drift; the stage reason says "clamp force steady").
+# Measured on the session-5 run with n = 1 (holds of 100,000 steps at 15, 17.5 and 20 mm): it
+# would have ended those holds after 52,000, 22,000 and 28,000 steps at forces 6 %, 2 % and 3 %
+# above the 100,000-step ones; before the peak every hold ends on the residual first.
 run:
   time_step_safety: 0.3
   local_damping: 0.2            # Table 1
@@ -63,6 +67,11 @@ sample:
     seed: 49
     pack:
       target_porosity: 0.39
+      # Grown without friction from the start: in slabs 4.5 diameters thick the target cannot be
+      # reached (the pack jams at n = 0.424 whatever the schedule), and the default schedule
+      # (friction halved at each jam) reaches the same porosity in 281,940 steps against 174,180
+      # (session 4: 0.4245 against 0.4244). Friction is restored before the sample is relaxed.
+      initial_friction_factor: 0
 box: {min: [0, 0, 0], max: [0.68, 0.075, 0.0908]}
 fe:
   mesh: geogrid
@@ -74,7 +83,16 @@ fe:
     origin: [0.01684, 0, 0.0454]  # first transverse member 30 mm from the front wall (x = 0)
   clamp_set: clamp
 coupling:
-  n_substeps: 10
+  # n = 1, the paper's rule n <= floor(Δt_FE / Δt_DE) (§2.4): with the grid's physical masses its
+  # stable step (ribs 0.76 mm thick, polypropylene of about 900 kg/m³: h / √(E/ρ) ≈ 4e-7 s) is
+  # below the DE step (5.5e-6 s), so n = 1. The relaxation masses that make Δt_FE = n Δt_DE stable grow as n², and the grid with
+  # n = 10 is about 10^4 times as heavy as the real one. Measured on cases/ci/pullout_49kPa.yaml,
+  # same sample, 1 thread (docs/regression.md, error against run time): n = 1 ends the pulls at
+  # 4848 and 9040 N/m in 23 s of CPU; the tightest run (n = 1, FE residual 1e-4, unbalanced force
+  # 1e-3) at 4864 and 9302 N/m; a 4× slower pull with n = 1 within 0.9 % of it. n = 10 gave
+  # 4553 and 8039 N/m in 54 s, and stayed 12 % below with tighter tolerances or a 4× slower pull
+  # (n = 5: the same): the heavy grid settles into another equilibrium, and takes 2.3× as long.
+  n_substeps: 1
 stages:
   - name: consolidate           # air bags: σ_v on top and bottom, grid free
     walls:
@@ -85,52 +103,52 @@ stages:
     check_every: 1000
   - name: pull to 2.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 5.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 7.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 10.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 12.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 15.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 17.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 20.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 22.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 25.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
 outputs:

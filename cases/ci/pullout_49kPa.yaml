@@ -35,6 +35,7 @@ sample:
     seed: 49
     pack:
       target_porosity: 0.39
+      initial_friction_factor: 0  # as the full case (reasons there)
 box: {min: [0, 0, 0], max: [0.2, 0.075, 0.0608]}
 fe:
   mesh: geogrid
@@ -46,7 +47,7 @@ fe:
     origin: [0.01684, 0, 0.0304]  # first transverse member 30 mm from the front wall (x = 0)
   clamp_set: clamp
 coupling:
-  n_substeps: 10
+  n_substeps: 1                 # as the full case (reasons there)
 stages:
   - name: consolidate           # air bags: σ_v on top and bottom, grid free
     walls:
@@ -57,12 +58,12 @@ stages:
     check_every: 1000
   - name: pull to 2.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 5.0 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
-    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
+    tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3, clamp_force_drift: 0.01, clamp_force_window: 5000}
     limits: {max_steps: 100000}
     check_every: 1000
 outputs:

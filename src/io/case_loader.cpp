@@ -705,6 +705,8 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     s.tolerances.unbalanced_force = n["tolerances"]["unbalanced_force"].as<double>();
     s.tolerances.fe_residual = n["tolerances"]["fe_residual"].as<double>();
     s.tolerances.servo_stress = n["tolerances"]["servo_stress"].as<double>();
+    s.tolerances.clamp_force_drift = n["tolerances"]["clamp_force_drift"].as<double>();
+    s.tolerances.clamp_force_window = n["tolerances"]["clamp_force_window"].as<long>();
     s.limits.max_steps = n["limits"]["max_steps"].as<long>();
     s.limits.max_time = n["limits"]["max_time"].as<double>();
     s.check_every = n["check_every"].as<long>();
@@ -713,6 +715,14 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     s.snapshot = n["snapshot"].as<bool>();
     c.stages.push_back(s);
   }
+  // A clamp force drift needs a clamp: some stage with a clamp action (the clamp is then held
+  // in every stage, scene.cpp).
+  const bool any_clamp = std::any_of(c.stages.begin(), c.stages.end(), [](const scene::StageSpec& s) { return s.clamp.has_value(); });
+  for (std::size_t i = 0; i < c.stages.size(); ++i)
+    if (c.stages[i].tolerances.clamp_force_drift > 0.0 && !any_clamp) {
+      const std::string p = "stages[" + std::to_string(i) + "].tolerances.clamp_force_drift";
+      rep.fail(root["stages"][i]["tolerances"]["clamp_force_drift"], p, "a clamp force drift needs a clamp: no stage has a clamp action");
+    }
   read_calibration_tests(root, c, rep);
   // outputs
   const YAML::Node out = root["outputs"];

@@ -250,6 +250,13 @@ std::vector<KeySpec> build_schema() {
   s.push_back(positive("stages[].tolerances.unbalanced_force", D, "0.01", "-", "DE unbalanced-force ratio"));
   s.push_back(positive("stages[].tolerances.fe_residual", D, "1e-4", "-", "FE residual ratio"));
   s.push_back(positive("stages[].tolerances.servo_stress", D, "0.02", "-", "relative stress error of every servo wall"));
+  s.push_back(real("stages[].tolerances.clamp_force_drift", D, "0", "-", 0.0, 1.0, false, true,
+                   "held clamp: the FE side also counts as converged, whatever its residual, when the clamp reaction "
+                   "changed by less than this fraction of its magnitude over the last clamp_force_window steps (a grid "
+                   "sliding in the sand, whose residual stays at the level of the contact noise); 0 = off"));
+  s.push_back(integer("stages[].tolerances.clamp_force_window", D, "10000", 1, 1e15,
+                      "steps over which clamp_force_drift is measured (DE steps; FE steps in an FE-only case), "
+                      "counted from the clamp's stop"));
   s.push_back(section("stages[].limits", D, "a stage reaching a limit ends not converged"));
   s.push_back(integer("stages[].limits.max_steps", D, "100000", 1, 1e15, "steps (DE steps; FE steps in an FE-only case)"));
   s.push_back(nonnegative("stages[].limits.max_time", D, "0", "s", "simulated time of the stage; 0 = no limit"));

@@ -389,6 +389,8 @@ void put_runner(hid_t f, const scene::RunnerState& r) {
   detail::write_attribute(h, "stage_start_time", r.stage_start_time);
   detail::write_attribute(h, "steps_since_record", r.steps_since_record);
   detail::write_attribute(h, "records", r.records);
+  detail::write_attribute(h, "drift_start_steps", r.drift_start_steps);
+  detail::write_attribute(h, "drift_start_force", r.drift_start_force);
   detail::write_attribute(h, "results", static_cast<long>(r.results.size()));
   for (std::size_t k = 0; k < r.results.size(); ++k) {
     const scene::StageResult& s = r.results[k];
@@ -414,6 +416,8 @@ scene::RunnerState get_runner(hid_t f) {
   r.stage_start_time = detail::read_double_attribute(h, "stage_start_time");
   r.steps_since_record = detail::read_long_attribute(h, "steps_since_record");
   r.records = detail::read_long_attribute(h, "records");
+  r.drift_start_steps = detail::read_long_attribute(h, "drift_start_steps");
+  r.drift_start_force = detail::read_double_attribute(h, "drift_start_force");
   const long n = detail::read_long_attribute(h, "results");
   for (long k = 0; k < n; ++k) {
     H5Handle q = detail::open_group(h, "result_" + std::to_string(k));

@@ -387,6 +387,8 @@ void Scene::start_stage(const StageSpec& stage) {
   }
 }
 
+double Scene::clamp_force() const { return fe_->reaction(clamp_group_).dot(clamp_direction_); }
+
 long Scene::step() {
   if (triaxial_) triaxial_->update_areas(de_->walls());  // the servo walls act on the current faces
   long taken = 1;

@@ -1,5 +1,7 @@
 #include "fedem/scene/stage_runner.hpp"
 
+#include <cmath>
+
 namespace fedem::scene {
 
 StageRunner::StageRunner(Scene& scene, Recorder& recorder, RunnerState state)
@@ -11,7 +13,25 @@ bool StageRunner::all_converged() const {
   return true;
 }
 
-bool StageRunner::converged(const StageSpec& s) const {
+bool StageRunner::clamp_force_steady(const StageSpec& s) {
+  if (!(s.tolerances.clamp_force_drift > 0.0) || !scene_.has_clamp()) return false;
+  if (scene_.fe().any_constraint_moving()) {  // a window starts once the clamp (and all else) holds
+    state_.drift_start_steps = -1;
+    return false;
+  }
+  const double f = scene_.clamp_force();
+  if (state_.drift_start_steps >= 0 && state_.stage_steps - state_.drift_start_steps < s.tolerances.clamp_force_window)
+    return false;
+  // A window has closed (or none was open): compare, then start the next one here.
+  const bool closed = state_.drift_start_steps >= 0;
+  const bool steady = closed && std::abs(f) > 0.0 &&
+                      std::abs(f - state_.drift_start_force) <= s.tolerances.clamp_force_drift * std::abs(f);
+  state_.drift_start_steps = state_.stage_steps;
+  state_.drift_start_force = f;
+  return steady;
+}
+
+bool StageRunner::converged(const StageSpec& s, bool clamp_force_steady) const {
   if (scene_.target_pending()) return false;
   if (scene_.has_de()) {
     // Nothing touches yet (a sample still falling): nothing is balanced.
@@ -21,7 +41,8 @@ bool StageRunner::converged(const StageSpec& s) const {
   }
   if (scene_.has_fe()) {
     const fe::RelaxationSolver& fe = scene_.fe();
-    if (fe.any_constraint_moving() || !(fe.residual_ratio() <= s.tolerances.fe_residual)) return false;
+    if (fe.any_constraint_moving() || !(fe.residual_ratio() <= s.tolerances.fe_residual || clamp_force_steady))
+      return false;
   }
   return true;
 }
@@ -77,6 +98,7 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
       state_.stage_started = true;
       state_.stage_steps = 0;
       state_.stage_start_time = scene_.time();
+      state_.drift_start_steps = -1;
     }
     for (;;) {
       if (stop && stop->load(std::memory_order_relaxed)) return Outcome::kInterrupted;
@@ -100,7 +122,8 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
       state_.steps_since_record += taken;
       if (state_.steps_since_record >= c.outputs.every_steps) record();
       if (state_.stage_steps / s.check_every != (state_.stage_steps - taken) / s.check_every) {
-        const bool ok = s.duration <= 0.0 && converged(s);  // a timed stage ends on its duration only
+        const bool steady = clamp_force_steady(s);  // rolls the drift window even while not converged
+        const bool ok = s.duration <= 0.0 && converged(s, steady);  // a timed stage ends on its duration only
         if (progress && !ok) {
           Progress p;
           p.stage = state_.stage;
@@ -114,7 +137,9 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
           progress(p);
         }
         if (ok) {
-          finish_stage(s, true, "converged", progress);
+          // Say when the FE side was taken as converged on the steady clamp force alone.
+          const bool by_drift = steady && scene_.has_fe() && !(scene_.fe().residual_ratio() <= s.tolerances.fe_residual);
+          finish_stage(s, true, by_drift ? "converged (clamp force steady)" : "converged", progress);
           break;
         }
       }

@@ -202,6 +202,11 @@ struct StageTolerances {
   double unbalanced_force = 0.01;  ///< DE unbalanced-force ratio
   double fe_residual = 1e-4;       ///< FE residual ratio
   double servo_stress = 0.02;      ///< relative servo stress error
+  /// With a held clamp, the FE side also counts as converged when the clamp reaction changed by
+  /// less than this fraction of its magnitude over the last clamp_force_window steps (a grid
+  /// sliding in the sand, whose residual stays at the level of the contact noise); 0 = off.
+  double clamp_force_drift = 0.0;
+  long clamp_force_window = 10000;  ///< steps (DE steps; FE steps in an FE-only case)
 };
 
 struct StageLimits {

@@ -70,6 +70,10 @@ class Scene {
   [[nodiscard]] double unbalanced_force_ratio() const;
   /// Contacts that carry force (pair, wall and facet).
   [[nodiscard]] Index touching_contacts() const;
+  /// The case has a clamp (some stage pulls it; it is then held in every stage).
+  [[nodiscard]] bool has_clamp() const { return fe_ != nullptr && clamp_group_ >= 0; }
+  /// Clamp reaction along the pull direction [N] (has_clamp() only).
+  [[nodiscard]] double clamp_force() const;
   /// A stage target is still being approached (a footing moving to its settlement).
   [[nodiscard]] bool target_pending() const { return footing_moving_; }
 

@@ -3,7 +3,9 @@
 /// has converged — every measure that applies below its tolerance: the DE unbalanced-force ratio
 /// (with at least one contact), the servo walls' stress error, the FE residual ratio with no
 /// constraint still moving — or until a limit (steps, simulated time), which ends it not
-/// converged. Series are recorded every outputs.every_steps steps and at each stage end.
+/// converged. With tolerances.clamp_force_drift, a held clamp whose reaction stays steady over a
+/// window also satisfies the FE side (a sliding grid's residual stays at the contact noise).
+/// Series are recorded every outputs.every_steps steps and at each stage end.
 ///
 /// A stop request (an atomic flag, e.g. set by a SIGINT handler) is honoured between two steps;
 /// the runner then returns kInterrupted with a consistent RunnerState that a checkpoint saves
@@ -26,7 +28,7 @@ struct StageResult {
   double unbalanced_force = 0.0;  ///< at the end (0 without DE)
   double fe_residual = 0.0;       ///< at the end (0 without FE)
   double servo_error = 0.0;       ///< at the end (0 without servo walls)
-  std::string reason;             ///< "converged", "step limit", "time limit"
+  std::string reason;             ///< "converged", "converged (clamp force steady)", "step limit", "time limit"
 };
 
 /// Where the run is (saved in checkpoints).
@@ -37,6 +39,10 @@ struct RunnerState {
   double stage_start_time = 0.0;
   long steps_since_record = 0;
   long records = 0;            ///< rows recorded so far
+  /// Start of the current clamp-force drift window (tolerances.clamp_force_drift): stage step
+  /// and clamp force there; −1: no window open (clamp moving, or a new stage).
+  long drift_start_steps = -1;
+  double drift_start_force = 0.0;
   std::vector<StageResult> results;  ///< finished stages
 };
 
@@ -79,7 +85,10 @@ class StageRunner {
   [[nodiscard]] bool all_converged() const;
 
  private:
-  bool converged(const StageSpec& s) const;
+  /// At a convergence check: whether the clamp-force drift window that just closed stayed
+  /// within tolerances.clamp_force_drift (false while none has closed, or the criterion is off).
+  bool clamp_force_steady(const StageSpec& s);
+  bool converged(const StageSpec& s, bool clamp_force_steady) const;
   void finish_stage(const StageSpec& s, bool converged, const char* reason,
                     const std::function<void(const Progress&)>& progress);
   void record();
