@@ -16,6 +16,9 @@
 #   fedem-run cases/pullout_49kPa.yaml --set sample.generate.mean_radius=2.55e-3 \
 #                                      --set sample.generate.radius_spread=0.5e-3
 # (8× the spheres and half the step: about 16× the run time).
+# Run time measured (session 5, 2 threads, load 2-4 with another developer's benchmarks): 10 min
+# 6 s wall, 627 s CPU; 4491 spheres, 174,180 packing steps and 269,000 stage steps, all 11 stages
+# converged (the six from 12.5 mm on by the steady clamp force).
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.1 (rolling limit); the pullout
 # rate in simulated time (5 cm/s: the experiment's 1 mm/min would take 10^8 steps; each 2.5 mm
@@ -98,8 +101,12 @@ stages:
     walls:
       - {wall: z_min, control: servo, stress: 49e3}
       - {wall: z_max, control: servo, stress: 49e3}
+    # Limit 100,000 steps (it converges in 11,000-16,000 with seed 49). Seen with n = 1 (and 2) on
+    # the CI variant with seed 14: the DE balanced to 1e-4 while the FE residual stayed at
+    # 1.2-1.9e-2 for 300,000 steps, the grid carrying only 250 N/m (n = 10: converged after 84,000
+    # steps). The pulls then converge normally; such a stage is reported as not converged.
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
-    limits: {max_steps: 300000}
+    limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 2.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}

@@ -54,7 +54,7 @@ stages:
       - {wall: z_min, control: servo, stress: 93e3}
       - {wall: z_max, control: servo, stress: 93e3}
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
-    limits: {max_steps: 300000}
+    limits: {max_steps: 100000}
     check_every: 1000
   - name: pull to 2.5 mm
     clamp: {velocity: 0.05, displacement: 2.5e-3, direction: [-1, 0, 0]}
@@ -72,10 +72,10 @@ outputs:
     - {name: member0, point: [0.01684, 0.01875, 0.0304], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
 references:
   # fedem's own run of this case (header of the CSV). Tolerance: 35 % of the largest force on the
-  # converged stage ends, from the measured scatter between samples: this case over seeds 11-14
-  # (same build) ended its pulls at 8213-9373 N/m (2.5 mm) and 13036-15636 N/m (5 mm) against
-  # 6550 and 12551 N/m for seed 49, a largest deviation of 25 % of the reference's largest force
-  # (30 % in the 49 kPa case). Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
+  # converged stage ends, from the measured scatter between samples: with n = 1 and the
+  # frictionless pack (session 5), seeds 11-14 (same build) ended their pulls at 5880-9660 N/m
+  # (2.5 mm) and 12881-15798 N/m (5 mm) against 7034 and 13146 N/m for seed 49, a largest
+  # deviation of 20 % of the reference's largest force (33 % in the 49 kPa case). Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
   # machine, but any change of round-off (another compiler, a reordered sum) drifts the granular
   # trajectory to a different, equivalent arrangement, and at 871 spheres that is as different as
   # another seed. Measured: the session-2 references came from a -march=native build (875 spheres
