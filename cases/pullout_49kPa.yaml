@@ -9,6 +9,15 @@
 # per longitudinal member), and the servo walls hold σ_v at 45 mm from the grid as the air bags
 # hold it at 0.31 m; what the shorter height changes is the vertical stress gradient from the
 # sand's own weight (1.2 kPa over 45 mm against 49 kPa applied) and the room for dilation.
+# Measured effect of the height (session 5, cases/ci/pullout_49kPa.yaml with 30, 45 and 60 mm
+# above and below the grid, seeds 49, 11 and 12 each; stage-end force per width at 2.5 / 5 mm):
+#   30 mm: 4942-7746 / 8551-10967 N/m, mean 6155 / 9939
+#   45 mm: 4809-5588 / 8307-8981 N/m, mean 5253 / 8598
+#   60 mm: 7047-8052 / 9568-11747 N/m, mean 7710 / 10513
+# The means move by -15 % to +25 % from 30 mm, not in order of height, while the seeds of one
+# height differ by up to 33 %: at three samples per height the effect is not resolved from the
+# sample scatter, so the bound stated for the reduction is that scatter (35 %, the CI tolerance),
+# not a smaller figure. docs/regression.md has the command.
 #
 # Resolution: mean diameter 10.2 mm (30× D50, twice the paper's up-scaling) with the paper's
 # standard deviation scaled in proportion (2.0 mm), so that the default run fits in 15 minutes

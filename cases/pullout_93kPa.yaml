@@ -9,6 +9,7 @@
 # per longitudinal member), and the servo walls hold σ_v at 45 mm from the grid as the air bags
 # hold it at 0.31 m; what the shorter height changes is the vertical stress gradient from the
 # sand's own weight (1.2 kPa over 45 mm against 93 kPa applied) and the room for dilation.
+# The height's measured effect (at 49 kPa): cases/pullout_49kPa.yaml.
 #
 # Resolution: mean diameter 10.2 mm (30× D50, twice the paper's up-scaling) with the paper's
 # standard deviation scaled in proportion (2.0 mm), so that the default run fits in 15 minutes
@@ -16,6 +17,9 @@
 #   fedem-run cases/pullout_93kPa.yaml --set sample.generate.mean_radius=2.55e-3 \
 #                                      --set sample.generate.radius_spread=0.5e-3
 # (8× the spheres and half the step: about 16× the run time).
+# Run time measured (session 5, 1 thread, load 4-7 with other runs): 574 s CPU (25 min 52 s wall
+# at that load); 4491 spheres, 174,180 packing steps and 251,000 stage steps, all 11 stages
+# converged, every pull by the steady clamp force (the residual stays above 1e-3 at 93 kPa).
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.1 (rolling limit); the pullout
 # rate in simulated time (5 cm/s: the experiment's 1 mm/min would take 10^8 steps; each 2.5 mm
