@@ -71,11 +71,14 @@ for variant in "$@"; do
     fi
   done
   h5="$out/$label.h5" json="$out/$label.json"
-  load="$(cut -d' ' -f1 /proc/loadavg)"
   if [[ $keep -eq 0 || ! -f "$json" ]]; then
+    load="$(cut -d' ' -f1 /proc/loadavg)"
     echo "error_vs_runtime: $label: fedem-run $case_file ${args[*]:-} (load $load)"
     OMP_NUM_THREADS="$threads" OMP_WAIT_POLICY=passive \
       "$run" "$case_file" "${args[@]}" --threads "$threads" -o "$h5" --summary "$json" --overwrite --quiet
+    echo "$load" > "$out/$label.load"
+  else  # a kept run: the load at its own start, if it was recorded
+    load="$(cat "$out/$label.load" 2>/dev/null || echo '?')"
   fi
   printf '%s\t%s\t%s\t%s\t%s\n' "$label" "$sets" "$label.h5" "$label.json" "$load" >> "$runs"
 done
