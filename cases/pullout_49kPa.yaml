@@ -26,8 +26,8 @@
 #                                      --set sample.generate.radius_spread=0.5e-3
 # (8× the spheres and half the step: about 16× the run time; measured on the CI variant: 205 s
 # of CPU against 13 s, so about 2.8 h of CPU for this case; not run end to end).
-# Run time measured (session 5, 2 threads, load 2-4 with another developer's benchmarks): 10 min
-# 6 s wall, 627 s CPU; 4491 spheres, 174,180 packing steps and 269,000 stage steps, all 11 stages
+# Run time measured (session 5, 2 threads): 307 s wall, 610 s CPU on the quiet machine (10 min
+# 6 s wall, 627 s CPU at load 2-4 before the faster DE kernels, identical results); 4491 spheres, 174,180 packing steps and 269,000 stage steps, all 11 stages
 # converged (the six from 12.5 mm on by the steady clamp force).
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.1 (rolling limit); the pullout

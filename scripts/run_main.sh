@@ -3,7 +3,7 @@
 # (cases/pullout_49kPa.yaml) on two threads and draw its pullout curve (Fig. 5), the friction
 # and bearing split (Fig. 8) and the displacement and tension profiles along the grid (Figs. 6
 # and 7). Outputs go to results/: a run never replaces an earlier one (each gets its own name).
-# About 10 minutes on a 2-core machine (README). `--quick` runs the CI variant instead
+# About 5-10 minutes on a 2-core machine after the build (README). `--quick` runs the CI variant instead
 # (cases/ci/pullout_49kPa.yaml: 0.2 m box, two pulls, about 15 s of CPU).
 set -euo pipefail
 case_file=cases/pullout_49kPa.yaml
