@@ -502,13 +502,11 @@ void Scene::measure(int stage, std::vector<double>& row) const {
       }
       case Quantity::kFeResidual: v = fe_->residual_ratio(); break;
       case Quantity::kClampDisplacement: v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_); break;
-      case Quantity::kClampForce: v = fe_->reaction(clamp_group_).dot(clamp_direction_); break;
+      case Quantity::kClampForce: v = clamp_force(); break;
       case Quantity::kClampStrain:
         v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.length;
         break;
-      case Quantity::kClampForcePerWidth:
-        v = fe_->reaction(clamp_group_).dot(clamp_direction_) / c_->mesh->geogrid.width;
-        break;
+      case Quantity::kClampForcePerWidth: v = clamp_force() / c_->mesh->geogrid.width; break;
       case Quantity::kSetForce: v = fe_->reaction(col.index)[col.component]; break;
       case Quantity::kFriction: v = resistance().friction; break;
       case Quantity::kBearing: v = resistance().bearing; break;
