@@ -43,6 +43,7 @@ void CoupledSolver::initialize() {
   contacts_.clear();
   facets_ = FacetSet{};
   facets_stale_ = false;
+  hot_quads_behind_ = false;
   grid_ = FacetGrid{};
   active_.clear();
   position_at_search_.clear();
@@ -113,10 +114,11 @@ void CoupledSolver::refresh_hot_quads() {
 void CoupledSolver::refresh_all_facets() const {
   facets_.refresh(node_x_);
   facets_stale_ = false;
+  hot_quads_behind_ = false;
 }
 
 const FacetSet& CoupledSolver::facets() const {
-  if (facets_stale_) refresh_all_facets();
+  if (facets_stale_ || hot_quads_behind_) refresh_all_facets();
   return facets_;
 }
 
@@ -164,6 +166,7 @@ void CoupledSolver::collect_candidates() {
     const auto e = static_cast<std::size_t>(all_offset_[static_cast<std::size_t>(i) + 1]);
     if (b == e) continue;
     active_.push_back(i);
+    const auto first = static_cast<std::ptrdiff_t>(cand_facet_.size());
     for (std::size_t k = b; k < e; ++k) {
       const Index f = all_facet_[k];
       cand_facet_.push_back(f);
@@ -173,6 +176,12 @@ void CoupledSolver::collect_candidates() {
         hot_quads_.push_back(static_cast<Index>(q));
       }
     }
+    // In the narrow phase's order, (patch, facet), once per search rather than at every step
+    // (the grid lists each facet once, ascending).
+    std::sort(cand_facet_.begin() + first, cand_facet_.end(), [&](Index f, Index g) {
+      const Index pf = facets_.facet_patch(f), pg = facets_.facet_patch(g);
+      return pf != pg ? pf < pg : f < g;
+    });
     cand_offset_.push_back(static_cast<Index>(cand_facet_.size()));
   }
   std::sort(hot_quads_.begin(), hot_quads_.end());
@@ -211,7 +220,7 @@ void CoupledSolver::choose_steps() {
   fe_->set_time_step(n_ * dt);
 }
 
-void CoupledSolver::de_substep() {
+void CoupledSolver::de_substep(bool last) {
   const auto t0 = Clock::now();
   de_.begin_step();
   de_.compute_forces();
@@ -235,7 +244,8 @@ void CoupledSolver::de_substep() {
   de_.advance_walls();
   const auto t3 = Clock::now();
   // Between FE steps the facets move with the nodal velocities (nothing to do when the mesh is
-  // at rest, e.g. fully held).
+  // at rest, e.g. fully held). After the last DE step of an FE step nothing reads the facets
+  // before the FE step's new positions arrive (step()), so their refresh waits for those.
   if (nodes_moving_) {
     double drift = 0.0;
     for (std::size_t i = 0; i < node_x_.size(); ++i) {
@@ -243,7 +253,10 @@ void CoupledSolver::de_substep() {
       drift = std::max(drift, (node_x_[i] - node_x_binned_[i]).cwiseAbs().maxCoeff());
     }
     node_drift_ = drift;
-    refresh_hot_quads();
+    if (last)
+      hot_quads_behind_ = true;
+    else
+      refresh_hot_quads();
   }
   const auto t4 = Clock::now();
   timers_.de += seconds(t0, t1) + seconds(t2, t3);
@@ -262,7 +275,7 @@ void CoupledSolver::step() {
   choose_steps();
   impulse_.clear();
   timers_.coupling += seconds(t0, Clock::now());
-  for (int j = 0; j < n_; ++j) de_substep();
+  for (int j = 0; j < n_; ++j) de_substep(j + 1 == n_);
 
   t0 = Clock::now();
   // The FE step: averaged interface force; the stiffness of this step's contacts in its bound.
@@ -276,7 +289,8 @@ void CoupledSolver::step() {
   const auto t1 = Clock::now();
   fe_->step();
   const auto t2 = Clock::now();
-  if (load_fe_state()) refresh_hot_quads();
+  if (load_fe_state() || hot_quads_behind_) refresh_hot_quads();
+  hot_quads_behind_ = false;
   const auto t3 = Clock::now();
   timers_.coupling += seconds(t0, t1) + seconds(t2, t3);
   timers_.fe += seconds(t1, t2);

@@ -122,10 +122,12 @@ void FacetSet::refresh_quad(std::size_t q, const std::vector<Vec3>& node_positio
                       &node_positions[static_cast<std::size_t>(n[2])], &node_positions[static_cast<std::size_t>(n[3])]};
   const Vec3 c = 0.25 * (*x[0] + *x[1] + *x[2] + *x[3]);  // Eq. 11
   centre_[q] = c;
-  // Fallback normal of the quad from its diagonals (for a zero-area facet).
-  const Vec3 quad_n = (*x[2] - *x[0]).cross(*x[3] - *x[1]);
-  const double quad_len = quad_n.norm();
-  const Vec3 quad_unit = quad_len > 0.0 ? Vec3(quad_n / quad_len) : Vec3::Zero();
+  // Fallback normal of the quad from its diagonals, for a zero-area facet (computed only then).
+  auto quad_unit = [&]() -> Vec3 {
+    const Vec3 quad_n = (*x[2] - *x[0]).cross(*x[3] - *x[1]);
+    const double quad_len = quad_n.norm();
+    return quad_len > 0.0 ? Vec3(quad_n / quad_len) : Vec3::Zero();
+  };
   for (std::size_t k = 0; k < 4; ++k) {
     const std::size_t f = 4 * q + k;
     const Vec3& a = *x[k];
@@ -134,7 +136,7 @@ void FacetSet::refresh_quad(std::size_t q, const std::vector<Vec3>& node_positio
     v1_[f] = b;
     const Vec3 nf = (b - a).cross(c - a);
     const double len = nf.norm();
-    normal_[f] = len > 0.0 ? Vec3(nf / len) : quad_unit;
+    normal_[f] = len > 0.0 ? Vec3(nf / len) : quad_unit();
     box_min_[f] = a.cwiseMin(b).cwiseMin(c);
     box_max_[f] = a.cwiseMax(b).cwiseMax(c);
   }

@@ -145,7 +145,7 @@ class CoupledSolver {
 
  private:
   void choose_steps();
-  void de_substep();
+  void de_substep(bool last);  // last: the FE step's final DE step (defers the facet refresh)
   void update_broad_phase();
   void collect_candidates();  // active spheres, their candidates and the hot quads, from the grid
   bool load_fe_state();  // true when a node position changed
@@ -180,6 +180,7 @@ class CoupledSolver {
   bool rolling_ = false;
   bool nodes_moving_ = false;      // some FE node velocity is non-zero (facets move between FE steps)
   mutable bool facets_stale_ = false;  // some quad not hot is behind the node positions
+  mutable bool hot_quads_behind_ = false;  // the hot quads too (from the last DE step to the end of step())
   double lambda_potential_ = 0.0;  // one interface contact per sphere, max over spheres [1/s²]
   int n_ = 1;
   long searches_ = 0, narrow_passes_ = 0;

@@ -102,21 +102,30 @@ struct FacetContact {
 class SphereFacetNarrowPhase {
  public:
   /// centre, radius: the sphere [m]. candidates: facet ids near it (any order, duplicates
-  /// allowed). sides: its contacts' normals of the previous step, at most one per patch.
-  /// out: cleared, then one contact per patch touched (Δ_N > 0), sorted by patch id.
+  /// allowed; a list ordered by (patch, facet) without duplicates skips a sort). sides: its
+  /// contacts' normals of the previous step, at most one per patch. out: cleared, then one
+  /// contact per patch touched (Δ_N > 0), sorted by patch id. Closest points are computed only
+  /// for facets whose bounding box could hold a minimum (the result is that of all candidates).
   void find(const FacetSet& facets, const Vec3& centre, double radius, std::span<const Index> candidates,
             std::span<const PatchSide> sides, std::vector<FacetContact>& out);
 
  private:
   struct Candidate {
-    Index patch;
-    Index facet;
-    TriangleClosestPoint closest;
-    double distance;
-    bool outside;  // (x − p) · n_facet ≥ 0
+    Index patch = -1;
+    Index facet = -1;
+    double gap2 = 0.0;        // squared distance from the centre to the facet's box [m²]
+    bool evaluated = false;   // closest, distance and outside below are set
+    TriangleClosestPoint closest{Vec3::Zero(), Vec3::Zero(), TriangleRegion::kFace};
+    double distance = 0.0;    // |x − p| [m]
+    bool outside = false;     // (x − p) · n_facet ≥ 0, or p on an edge or vertex
+  };
+  struct Tentative {          // per contact before the seam rule
+    std::size_t begin, end;   // its patch's candidates: candidates_[begin, end)
+    std::size_t candidate;    // the candidate holding its closest point
+    bool had_side;            // its patch had a stored side
   };
   std::vector<Candidate> candidates_;
-  std::vector<char> had_side_;     // per tentative contact: its patch had a stored side
+  std::vector<Tentative> tentative_;
   std::vector<Index> dropped_by_;  // per tentative contact: the seam contact that replaces it
 };
 
