@@ -20,41 +20,50 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
                                   std::vector<FacetContact>& out) {
   out.clear();
   tentative_.clear();
-  candidates_.clear();
-  for (Index f : candidates) {
-    Candidate c;
-    c.patch = facets.facet_patch(f);
-    c.facet = f;
-    c.gap2 = box_gap2(centre, facets.box_min(f), facets.box_max(f));
-    candidates_.push_back(c);
-  }
+  evaluated_.clear();
   // Group by patch, facets ascending: the result does not depend on the candidates' order. The
   // coupled solver passes lists already in this order (CoupledSolver::collect_candidates), so
   // the sort is skipped then.
   auto before = [](const Candidate& a, const Candidate& b) {
     return a.patch != b.patch ? a.patch < b.patch : a.facet < b.facet;
   };
-  if (std::adjacent_find(candidates_.begin(), candidates_.end(),
-                         [&](const Candidate& a, const Candidate& b) { return !before(a, b); }) != candidates_.end()) {
+  candidates_.resize(candidates.size());
+  bool ordered = true;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    // Field by field: a whole-struct temporary costs a store-forwarding stall here.
+    Candidate& c = candidates_[i];
+    const Index f = candidates[i];
+    c.patch = facets.facet_patch(f);
+    c.facet = f;
+    c.slot = -1;
+    c.gap2 = box_gap2(centre, facets.box_min(f), facets.box_max(f));
+    ordered = ordered && (i == 0 || before(candidates_[i - 1], c));
+  }
+  if (!ordered) {
     std::sort(candidates_.begin(), candidates_.end(), before);
     candidates_.erase(std::unique(candidates_.begin(), candidates_.end(),
                                   [](const Candidate& a, const Candidate& b) { return a.facet == b.facet; }),
                       candidates_.end());
   }
 
-  // Closest point of candidate c to the centre, computed at most once per call.
-  auto evaluate = [&](Candidate& c) {
-    if (c.evaluated) return;
-    c.evaluated = true;
-    c.closest = closest_point_on_triangle(centre, facets.vertex(c.facet, 0), facets.vertex(c.facet, 1),
-                                          facets.vertex(c.facet, 2));
-    const Vec3 gap = centre - c.closest.point;
-    c.distance = gap.norm();
-    // Behind the surface only when the closest point is inside a face and the centre is on
-    // the inner side of its plane. A closest point on an edge or vertex means the centre is
-    // outside: from inside a solid the nearest surface point lies on a face (on a convex solid
-    // always), and an open patch (a junction's top and bottom) has no inside at its rim.
-    c.outside = c.closest.region != TriangleRegion::kFace || gap.dot(facets.normal(c.facet)) >= 0.0;
+  // Closest point of candidate i to the centre, computed at most once per call.
+  auto evaluate = [&](std::size_t i) -> const Evaluated& {
+    Candidate& c = candidates_[i];
+    if (c.slot < 0) {
+      c.slot = static_cast<Index>(evaluated_.size());
+      Evaluated e;
+      e.closest = closest_point_on_triangle(centre, facets.vertex(c.facet, 0), facets.vertex(c.facet, 1),
+                                            facets.vertex(c.facet, 2));
+      const Vec3 gap = centre - e.closest.point;
+      e.distance = gap.norm();
+      // Behind the surface only when the closest point is inside a face and the centre is on
+      // the inner side of its plane. A closest point on an edge or vertex means the centre is
+      // outside: from inside a solid the nearest surface point lies on a face (on a convex solid
+      // always), and an open patch (a junction's top and bottom) has no inside at its rim.
+      e.outside = e.closest.region != TriangleRegion::kFace || gap.dot(facets.normal(c.facet)) >= 0.0;
+      evaluated_.push_back(e);
+    }
+    return evaluated_[static_cast<std::size_t>(c.slot)];
   };
   // Pruning by boxes: a facet whose box is farther than d from the centre is farther than d
   // itself, so it cannot be (nor tie) a minimum already at d. `slack` [m] keeps the test on the
@@ -62,23 +71,25 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
   // coordinates, far below 1e-9 (r + |x|∞). Pruning only skips facets that cannot change the
   // answer, so the contacts are bitwise those of evaluating every candidate.
   const double slack = 1e-9 * (radius + centre.cwiseAbs().maxCoeff());
-  auto beyond = [&](const Candidate& c, double d) { return c.gap2 > (d + slack) * (d + slack); };
+  auto beyond = [&](double gap2, double d) { return gap2 > (d + slack) * (d + slack); };
 
   // Unit direction from p to the centre; the facet normal when the centre lies on the facet.
-  auto direction = [&](const Candidate& c) -> Vec3 {
-    return c.distance > 0.0 ? Vec3((centre - c.closest.point) / c.distance) : facets.normal(c.facet);
+  auto direction = [&](const Evaluated& e, Index facet) -> Vec3 {
+    return e.distance > 0.0 ? Vec3((centre - e.closest.point) / e.distance) : facets.normal(facet);
   };
-  // Contact against candidate c: pushed out along the direction if outside, back if behind.
-  auto make = [&](const Candidate& c, bool behind) {
+  // Contact against candidate i: pushed out along the direction if outside, back if behind.
+  auto make = [&](std::size_t i, bool behind) {
+    const Candidate& c = candidates_[i];
+    const Evaluated& e = evaluated_[static_cast<std::size_t>(c.slot)];
     FacetContact k;
     k.patch = c.patch;
     k.facet = c.facet;
     k.quad = FacetSet::facet_quad(c.facet);
-    k.region = c.closest.region;
-    k.facet_point = c.closest.point;
+    k.region = e.closest.region;
+    k.facet_point = e.closest.point;
     k.behind = behind;
-    k.normal = behind ? Vec3(-direction(c)) : direction(c);
-    k.overlap = behind ? radius + c.distance : radius - c.distance;
+    k.normal = behind ? Vec3(-direction(e, c.facet)) : direction(e, c.facet);
+    k.overlap = behind ? radius + e.distance : radius - e.distance;
     return k;
   };
 
@@ -87,17 +98,19 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
     const Index patch = candidates_[begin].patch;
     std::size_t end = begin;
     std::size_t nearest_box = begin;
-    while (end < n && candidates_[end].patch == patch) {
-      if (candidates_[end].gap2 < candidates_[nearest_box].gap2) nearest_box = end;
-      ++end;
-    }
+    double nearest_gap2 = candidates_[begin].gap2;
+    for (; end < n && candidates_[end].patch == patch; ++end)
+      if (candidates_[end].gap2 < nearest_gap2) {
+        nearest_gap2 = candidates_[end].gap2;
+        nearest_box = end;
+      }
 
     Vec3 side = Vec3::Zero();
     for (const PatchSide& s : sides)
       if (s.patch == patch) side = s.normal;
     const bool has_side = side.squaredNorm() > 0.0;
     // A new contact needs d < r: no facet of the patch is nearer than its box.
-    if (!has_side && beyond(candidates_[nearest_box], radius)) {
+    if (!has_side && beyond(nearest_gap2, radius)) {
       begin = end;
       continue;
     }
@@ -106,38 +119,44 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
     // facet wins an exact tie whatever the order of evaluation. Start from the nearest box, the
     // likely minimum, to prune the most.
     std::size_t best = nearest_box;
-    evaluate(candidates_[best]);
+    double best_distance = evaluate(best).distance;
     for (std::size_t i = begin; i < end; ++i) {
-      Candidate& c = candidates_[i];
-      if (i == best || beyond(c, candidates_[best].distance)) continue;
-      evaluate(c);
-      if (c.distance < candidates_[best].distance || (c.distance == candidates_[best].distance && i < best)) best = i;
+      if (i == best || beyond(candidates_[i].gap2, best_distance)) continue;
+      const double d = evaluate(i).distance;
+      if (d < best_distance || (d == best_distance && i < best)) {
+        best = i;
+        best_distance = d;
+      }
     }
-    const Candidate& b = candidates_[best];
+    const Evaluated& b = evaluated_[static_cast<std::size_t>(candidates_[best].slot)];
 
     FacetContact k;
     std::size_t from = best;
     if (!has_side) {
       // A new contact: the centre must be within r of the surface (a centre deep inside a
       // member, more than r behind its nearest face, is not a contact).
-      if (b.distance < radius) k = make(b, !b.outside);
-    } else if (b.outside && direction(b).dot(side) > 0.0) {
-      k = make(b, false);  // the sphere is still on the side it was on
+      if (b.distance < radius) k = make(best, !b.outside);
+    } else if (b.outside && direction(b, candidates_[best].facet).dot(side) > 0.0) {
+      k = make(best, false);  // the sphere is still on the side it was on
     } else {
       // The centre is behind the surface or has passed through the member: take the facets that
       // face the side the sphere came from (first wins a tie, in candidate order).
       std::size_t facing = end;
+      double facing_distance = 0.0;
       for (std::size_t i = begin; i < end; ++i) {
-        Candidate& c = candidates_[i];
-        if (!(facets.normal(c.facet).dot(side) > 0.0) || (facing != end && beyond(c, candidates_[facing].distance)))
+        if (!(facets.normal(candidates_[i].facet).dot(side) > 0.0) ||
+            (facing != end && beyond(candidates_[i].gap2, facing_distance)))
           continue;
-        evaluate(c);
-        if (facing == end || c.distance < candidates_[facing].distance) facing = i;
+        const double d = evaluate(i).distance;
+        if (facing == end || d < facing_distance) {
+          facing = i;
+          facing_distance = d;
+        }
       }
       // Behind is judged against the stored side: the centre is past the facing surface.
       if (facing != end) from = facing;
-      const Candidate& c = candidates_[from];
-      k = make(c, (centre - c.closest.point).dot(side) < 0.0);
+      const Vec3 p = evaluated_[static_cast<std::size_t>(candidates_[from].slot)].closest.point;
+      k = make(from, (centre - p).dot(side) < 0.0);
     }
     if (k.overlap > 0.0) {
       out.push_back(k);
@@ -194,9 +213,9 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
   // Natural coordinates of each contact point on its quad face, for Eq. 12.
   for (std::size_t i = 0; i < out.size(); ++i) {
     FacetContact& k = out[i];
-    const Candidate& c = candidates_[tentative_[i].candidate];
+    const Evaluated& e = evaluated_[static_cast<std::size_t>(candidates_[tentative_[i].candidate].slot)];
     double xi0 = 0.0, eta0 = 0.0;
-    facet_natural_estimate(FacetSet::facet_corner(k.facet), c.closest.barycentric, xi0, eta0);
+    facet_natural_estimate(FacetSet::facet_corner(k.facet), e.closest.barycentric, xi0, eta0);
     const NaturalCoordinates nc = quad_natural_coordinates(facets.quad_corners(k.quad), k.facet_point, xi0, eta0);
     k.xi = nc.xi;
     k.eta = nc.eta;

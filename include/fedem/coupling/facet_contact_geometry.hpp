@@ -111,13 +111,15 @@ class SphereFacetNarrowPhase {
 
  private:
   struct Candidate {
-    Index patch = -1;
-    Index facet = -1;
-    double gap2 = 0.0;        // squared distance from the centre to the facet's box [m²]
-    bool evaluated = false;   // closest, distance and outside below are set
-    TriangleClosestPoint closest{Vec3::Zero(), Vec3::Zero(), TriangleRegion::kFace};
-    double distance = 0.0;    // |x − p| [m]
-    bool outside = false;     // (x − p) · n_facet ≥ 0, or p on an edge or vertex
+    Index patch;
+    Index facet;
+    Index slot;   // its closest point in evaluated_, −1 while not computed
+    double gap2;  // squared distance from the centre to the facet's box [m²]
+  };
+  struct Evaluated {
+    TriangleClosestPoint closest;
+    double distance;  // |x − p| [m]
+    bool outside;     // (x − p) · n_facet ≥ 0, or p on an edge or vertex
   };
   struct Tentative {          // per contact before the seam rule
     std::size_t begin, end;   // its patch's candidates: candidates_[begin, end)
@@ -125,6 +127,7 @@ class SphereFacetNarrowPhase {
     bool had_side;            // its patch had a stored side
   };
   std::vector<Candidate> candidates_;
+  std::vector<Evaluated> evaluated_;
   std::vector<Tentative> tentative_;
   std::vector<Index> dropped_by_;  // per tentative contact: the seam contact that replaces it
 };

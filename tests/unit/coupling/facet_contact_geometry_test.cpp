@@ -108,3 +108,125 @@ TEST(FacetContactGeometry, NoCandidatesOrNoOverlapGivesNoContact) {
   np.find(s, Vec3(0.5, 0.5, 0.5), 0.2, all_facets(s), {}, c);
   EXPECT_TRUE(c.empty());
 }
+
+namespace {
+
+/// The contact with one patch by the header's rule, evaluating every candidate (no pruning):
+/// p = first argmin of |x − closest point|; the stored side decides between p and the first
+/// nearest facet facing the side. The independent answer for the tests below.
+struct Reference {
+  bool contact = false;
+  Index facet = -1;
+  Vec3 point = Vec3::Zero();
+  double overlap = 0.0;
+};
+
+Reference brute_force_contact(const FacetSet& s, const Vec3& x, double r, const Vec3& side) {
+  struct Eval {
+    TriangleClosestPoint cp;
+    double d;
+    bool outside;
+  };
+  std::vector<Eval> e;
+  for (Index f = 0; f < s.facet_count(); ++f) {
+    const TriangleClosestPoint cp = closest_point_on_triangle(x, s.vertex(f, 0), s.vertex(f, 1), s.vertex(f, 2));
+    const Vec3 gap = x - cp.point;
+    e.push_back({cp, gap.norm(), cp.region != TriangleRegion::kFace || gap.dot(s.normal(f)) >= 0.0});
+  }
+  auto first_min = [&](auto&& admit) {
+    Index best = -1;
+    for (Index f = 0; f < s.facet_count(); ++f)
+      if (admit(f) && (best < 0 || e[static_cast<std::size_t>(f)].d < e[static_cast<std::size_t>(best)].d)) best = f;
+    return best;
+  };
+  const Index b = first_min([](Index) { return true; });
+  const Eval& eb = e[static_cast<std::size_t>(b)];
+  const Vec3 dir_b = eb.d > 0.0 ? Vec3((x - eb.cp.point) / eb.d) : s.normal(b);
+  Reference ref;
+  auto set = [&](Index f, bool behind) {
+    const Eval& ef = e[static_cast<std::size_t>(f)];
+    ref.facet = f;
+    ref.point = ef.cp.point;
+    ref.overlap = behind ? r + ef.d : r - ef.d;
+    ref.contact = ref.overlap > 0.0;
+  };
+  if (side == Vec3::Zero()) {
+    if (eb.d < r) set(b, !eb.outside);
+  } else if (eb.outside && dir_b.dot(side) > 0.0) {
+    set(b, false);
+  } else {
+    Index f = first_min([&](Index g) { return s.normal(g).dot(side) > 0.0; });
+    if (f < 0) f = b;
+    set(f, (x - e[static_cast<std::size_t>(f)].cp.point).dot(side) < 0.0);
+  }
+  return ref;
+}
+
+}  // namespace
+
+TEST(FacetContactGeometry, ContactIsTheNearestPointOverAllCandidatesOfThePatch) {
+  // One patch of warped quads (nodes jittered), spheres all around and through it, with no
+  // stored side, a random side, or the side of the contact found: the narrow phase (which skips
+  // facets by their boxes) must give bitwise the facet, point and overlap of evaluating all.
+  fedem::fe::Mesh m = box_mesh(3, 2, 1, Vec3(0, 0, 0), Vec3(1.0, 0.8, 0.3));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05), u(0.0, 1.0);
+  for (Vec3& n : m.nodes) n += Vec3(jitter(rng), jitter(rng), jitter(rng));
+  FacetSet s;
+  s.build(m);
+  ASSERT_EQ(s.patch_count(), 1);
+  const std::vector<Index> cand = all_facets(s);
+  const double r = 0.12;
+  SphereFacetNarrowPhase np;
+  std::vector<FacetContact> out;
+  int contacts = 0, behind = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Vec3 x(-0.2 + 1.4 * u(rng), -0.2 + 1.2 * u(rng), -0.2 + 0.7 * u(rng));
+    const Vec3 random_side = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
+    const Reference none = brute_force_contact(s, x, r, Vec3::Zero());
+    for (const Vec3& side : {Vec3(Vec3::Zero()), random_side, none.contact ? Vec3::UnitZ() : random_side}) {
+      const Reference ref = brute_force_contact(s, x, r, side);
+      std::vector<PatchSide> sides;
+      if (side != Vec3::Zero()) sides.push_back({0, side});
+      np.find(s, x, r, cand, sides, out);
+      ASSERT_EQ(out.size(), ref.contact ? 1u : 0u) << "trial " << trial;
+      if (!ref.contact) continue;
+      ++contacts;
+      behind += out[0].behind;
+      EXPECT_EQ(out[0].facet, ref.facet) << "trial " << trial;
+      EXPECT_EQ(out[0].facet_point, ref.point) << "trial " << trial;
+      EXPECT_EQ(out[0].overlap, ref.overlap) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(contacts, 1000);  // the scene exercises both outside and pushed-back contacts
+  EXPECT_GT(behind, 100);
+}
+
+TEST(FacetContactGeometry, ExactTieGoesToTheFirstFacetWhateverItsBox) {
+  // One hex whose top face is the plane z = 1 + y. Above its centre node x0 along the normal all
+  // four top facets have x0 as their closest point, an exact tie (the dot products involved are
+  // exact in binary); the first of them must win, although a later facet's box is nearer.
+  fedem::fe::Mesh m = box_mesh(1, 1, 1, Vec3(0, 0, 0), Vec3(1, 1, 1));
+  for (Vec3& n : m.nodes)
+    if (n.z() == 1.0) n.z() += n.y();
+  FacetSet s;
+  s.build(m);
+  const Vec3 x0(0.5, 0.5, 1.5), x(0.5, 0.375, 1.625);
+  std::vector<Index> tied;
+  for (Index f = 0; f < s.facet_count(); ++f)
+    if (closest_point_on_triangle(x, s.vertex(f, 0), s.vertex(f, 1), s.vertex(f, 2)).point == x0) tied.push_back(f);
+  ASSERT_EQ(tied.size(), 4u);
+  auto gap2 = [&](Index f) { return (s.box_min(f) - x).cwiseMax(x - s.box_max(f)).cwiseMax(0.0).squaredNorm(); };
+  const auto nearest_box = *std::min_element(tied.begin(), tied.end(), [&](Index a, Index b) { return gap2(a) < gap2(b); });
+  ASSERT_LT(gap2(nearest_box), gap2(tied[0]));  // the case the rule is about
+  SphereFacetNarrowPhase np;
+  std::vector<FacetContact> c;
+  np.find(s, x, 0.2, all_facets(s), {}, c);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].facet, tied[0]);
+  EXPECT_EQ(c[0].facet_point, x0);
+  const PatchSide side{0, Vec3(0, -1, 1).normalized()};
+  np.find(s, x, 0.2, all_facets(s), {&side, 1}, c);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].facet, tied[0]);
+}
