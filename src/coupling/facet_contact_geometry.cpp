@@ -176,7 +176,7 @@ void SphereFacetNarrowPhase::find(const FacetSet& facets, const Vec3& centre, do
     // p lies on the patch of tentative contact j: within the tolerance of one of its candidate
     // facets (facets whose box is farther cannot be).
     auto on_patch = [&](const Vec3& p, std::size_t j) {
-      const double reach = on_surface_tol + 1e-9 * p.cwiseAbs().maxCoeff();
+      const double reach = on_surface_tol + 1e-9 * (radius + p.cwiseAbs().maxCoeff());  // + round-off slack
       for (std::size_t i = tentative_[j].begin; i < tentative_[j].end; ++i) {
         const Index f = candidates_[i].facet;
         if (box_gap2(p, facets.box_min(f), facets.box_max(f)) > reach * reach) continue;
