@@ -28,8 +28,16 @@
 #                        quasi-static (I < 1e-3).
 #   servo gain 0.3, max speed 0.05 m/s (wall defaults).
 #
-# Run time: not measured (about 16,000 spheres, 16 × the CI variant; from the CI variant's 29.6 s
-# of CPU an estimate of 10-15 CPU minutes, not a measurement).
+# Run time measured (session 6, `fedem-run cases/triaxial_pullout_sand.yaml --threads 1`,
+# OMP_WAIT_POLICY=passive, 2-core machine at load 1.5-2.9 with other work): 290 s CPU, 316 s wall;
+# 16,191 spheres packed to porosity 0.3900 in 33,520 DE steps, consolidation 2500 steps, shear
+# 91,228 steps (0.24 s), exit 0.
+# Measured result (same run): peak mobilised friction angle 32.3° at 4.1 % axial strain (paper's
+# calibration target 29.9°: +2.4°), 32.0° at 3 %, 30.0° at 10 %, 29.5° at 12 %; volumetric strain
+# +0.18 % (contraction) at 1 %, −4.5 % (dilation) at 12 %. σ3 on the servo walls rose to 52-53 kPa
+# during the shear (the walls' speed cap lags the dilation; sin φ uses the measured σ1 and σ3).
+# The CI cube (10 diameters a side) peaks at 30.3-31.5° over four seeds, later (3-8 % strain);
+# this cell, 2:1 and 20 diameters wide, peaks higher and earlier.
 run:
   gravity: [0, 0, 0]
   local_damping: 0.2           # Table 1
