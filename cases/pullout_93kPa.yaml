@@ -21,7 +21,8 @@
 # at that load); 4491 spheres, 174,180 packing steps and 251,000 stage steps, all 11 stages
 # converged, every pull by the steady clamp force (the residual stays above 1e-3 at 93 kPa).
 #
-# Chosen where the paper is silent (reasons in place): η_r = 0.1 (rolling limit); the pullout
+# Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
+# the full triaxial cell to the sand's 29.9°); the pullout
 # rate in simulated time (5 cm/s: the experiment's 1 mm/min would take 10^8 steps; each 2.5 mm
 # increment is held until both domains converge, so the rate only sets how far from
 # equilibrium the pull runs); servo gain γ = 0.3; one DE step per FE step (n = 1, below).
@@ -47,7 +48,7 @@ materials:
     stiffness_ratio: 0.1
     friction_angle: 28.369      # tan φ = 0.54
     rolling_stiffness: 0.05     # β_r
-    rolling_limit: 0.1          # η_r: not in the paper (Eq. 9's limit); 0.1 is the usual value
+    rolling_limit: 0.05         # η_r: not in the paper (Eq. 9's limit); calibrated to 29.9° (cases/triaxial_pullout_sand.yaml)
   wall:                         # the smooth rigid box (paper §3.1: no friction with the box)
     young_modulus: 100e6
     stiffness_ratio: 0.1

@@ -11,7 +11,7 @@ materials:
     stiffness_ratio: 0.1
     friction_angle: 28.369      # tan φ = 0.54
     rolling_stiffness: 0.05     # β_r
-    rolling_limit: 0.1          # η_r: not in the paper (Eq. 9's limit); 0.1 is the usual value
+    rolling_limit: 0.05         # η_r: not in the paper (Eq. 9's limit); calibrated to 29.9° (cases/triaxial_pullout_sand.yaml)
   wall:                         # the smooth rigid box (paper §3.1: no friction with the box)
     young_modulus: 100e6
     stiffness_ratio: 0.1

@@ -18,8 +18,11 @@
 # to pack on the loaded machine. The full case is cases/triaxial_pullout_sand.yaml.
 #
 # Parameters the paper does not give, chosen here:
-#   η_r = 0.1            rolling friction coefficient (the project's value for both sands,
-#                        fedem/de/paper_materials.hpp); Table 1 gives β_r = 0.05 only.
+#   η_r = 0.05           rolling friction coefficient, calibrated: Table 1 gives β_r = 0.05 only,
+#                        and the paper matched the triaxial test with tan φ and E (§3.1); η_r is
+#                        the one free particle parameter left. On the full cell
+#                        (cases/triaxial_pullout_sand.yaml, session 6) η_r = 0.1 peaks at 32.3°,
+#                        0.05 at 29.7° (seed 1) and 29.5° (seed 2) against the target 29.9°.
 #   σ3 = 49 kPa          the confining stress of the paper's triaxial tests is not stated; 49 kPa
 #                        is the lower vertical stress of the pullout tests the sand serves.
 #   no gravity           the weight over the cell height (~1.6 kPa) is small against σ3 and would
@@ -44,7 +47,7 @@ materials:
     stiffness_ratio: 0.1
     friction_angle: 28.369     # atan(0.54)
     rolling_stiffness: 0.05
-    rolling_limit: 0.1         # η_r: not in the paper (see above)
+    rolling_limit: 0.05        # η_r: not in the paper, calibrated (see above)
     density: 2640
   wall:                        # smooth rigid walls: no friction (as the paper's box, §3.2)
     young_modulus: 1.0e8
