@@ -30,10 +30,20 @@
 #   shear speed 0.04 m/s   inertial number I ≈ 5e-4 for a ~10 d shear band (quasi-static, < 1e-3).
 #   top wall max_speed     0.5 m/s so it closes the ~0.2 m above the deposited bed in 0.4 s.
 #
-# Run time: not measured (~17,800 spheres). Estimate from the CI variant's cost (78.4 s CPU for
-# 2238 spheres × 264,967 DE steps: 1.3e-7 s per sphere-step, one thread): twice the layers
-# (~380,000 deposition steps), ~43,000 consolidation and ~53,000 shear steps at the same Δt,
-# so about 17,800 × 476,000 × 1.3e-7 s ≈ 19 min CPU on one thread.
+# Run time measured (session 6, `fedem-run cases/direct_shear_footing_sand.yaml --threads 1`,
+# OMP_WAIT_POLICY=passive, 2-core machine at load 2-7 with other runs and builds): the run STOPPED
+# on a DE instability at 18.7 of its 20 mm of shear, after 915 s CPU (38 min wall): deposition
+# 333,533 DE steps (porosity 0.460), consolidation 42,800 steps, then 95,960 steps of shear before
+# "a contact overlap reached 99.7 % of the smaller radius (limit 50 %)" at t = 0.857 s (Δt
+# 8.8e-6 s, well under its bound 2.9e-5 s, so not the step). Likely cause, not yet confirmed: the
+# zero-gap split box. The upper walls' lower rims are knife edges at the shear plane; a sphere of
+# the lower half whose top stands above z = 0.10 m is met by the moving trailing rim, pushed down
+# into the locked sand below, and cannot get out of the way. A laboratory box has a gap and
+# walls of some thickness. The CI variant (half the size) has not met it. The series up to the
+# stop is in the output (nothing written is lost).
+# Measured result up to the stop: mobilised friction angle 16.6° at 2 mm, 26.1° at 5 mm, 31.7° at
+# 10 mm, 31.9° at 15 mm, 32.5° at 18 mm, largest 32.9° at 16.9 mm, still rising, with no peak
+# and softening. The paper's target is 41°; the CI variant gives 37.5°. A known miss, as in the CI case.
 run:
   local_damping: 0.2             # Table 2
 materials:

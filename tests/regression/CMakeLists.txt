@@ -27,6 +27,18 @@ foreach(_case ${_ci_cases})
                        FIXTURES_SETUP ci_${_name})
 endforeach()
 
+# The calibration cell of the pullout sand (cases/triaxial_pullout_sand.yaml, the full case: the
+# paper's 29.9° is a statement about it, not about the CI cube; paper_statements_test.cpp says
+# why). About 5 CPU minutes on one thread; a fixture of the triaxial statement test.
+set(_full_triaxial ${CMAKE_CURRENT_BINARY_DIR}/full_triaxial_pullout_sand)
+add_test(NAME regression_full_triaxial_pullout_sand
+         COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
+                 $<TARGET_FILE:fedem-run> ${PROJECT_SOURCE_DIR}/cases/triaxial_pullout_sand.yaml --threads 1
+                 -o ${_full_triaxial}/out.h5 --overwrite --quiet)
+set_tests_properties(regression_full_triaxial_pullout_sand PROPERTIES LABELS "regression;de" TIMEOUT 1800
+                     FIXTURES_SETUP ci_full_triaxial_pullout_sand)
+file(MAKE_DIRECTORY ${_full_triaxial})
+
 # The paper's qualitative statements (paper_statements_test.cpp), checked on the outputs of the
 # runs above: one CTest per group, requiring the runs it reads (ctest -R runs them first).
 add_executable(test_regression_paper_statements paper_statements_test.cpp)
@@ -45,7 +57,7 @@ function(fedem_add_statement_test group module)
 endfunction()
 fedem_add_statement_test(PulloutStatements coupling pullout_49kPa pullout_93kPa)
 fedem_add_statement_test(FootingStatements coupling footing_N2)
-fedem_add_statement_test(TriaxialStatements de triaxial_pullout_sand)
+fedem_add_statement_test(TriaxialStatements de full_triaxial_pullout_sand)
 fedem_add_statement_test(DirectShearStatements de direct_shear_footing_sand)
 # Known miss (paper_statements_test.cpp says by how much): passes while the statement fails.
 set_tests_properties(regression_statements_DirectShearStatements PROPERTIES WILL_FAIL TRUE)

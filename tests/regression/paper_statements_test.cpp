@@ -150,23 +150,26 @@ TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
 }
 
 // §3.1: the particle parameters of Table 1 were chosen so that a numerical drained triaxial test
-// of the pullout sand gives the laboratory peak friction angle, 29.9°. fedem's CI triaxial (a
-// 50 mm cube of 1022 spheres at 15× D50, σ3 = 49 kPa) must reproduce it within 2°, the
-// accuracy this project asks of a calibration on a cell of ten diameters a side. Measured peaks
-// over seeds 1-4: 30.3°, 30.9°, 31.5°, 30.5° (cases/ci/triaxial_pullout_sand.yaml).
+// of the pullout sand gives the laboratory peak friction angle, 29.9°; η_r, which the paper does
+// not give, was calibrated the same way (cases/triaxial_pullout_sand.yaml). Checked on that full
+// calibration cell (100 × 100 × 200 mm, 16,191 spheres at 15× D50, σ3 = 49 kPa; about 5 CPU
+// minutes), not on the CI cube: the cube (10 diameters a side) peaks about 2° lower than the
+// full cell with the same parameters (2.0° at η_r = 0.1, 1.8° at 0.05, seed 1), a size effect of the
+// smooth-walled cube. Tolerance 1°: two samples of the full cell peak at 29.7° and 29.5° (seeds
+// 1 and 2), and another build's round-off gives another equivalent sample.
 TEST(TriaxialStatements, PeakFrictionAngleMatchesThePapersCalibration) {
-  const OutputFile f(run_output("triaxial_pullout_sand"));
+  const OutputFile f(run_output("full_triaxial_pullout_sand"));
   const std::vector<double> phi = f.series("friction_angle").values;
   ASSERT_FALSE(phi.empty());
   const double peak = *std::max_element(phi.begin(), phi.end());
-  EXPECT_NEAR(peak, 29.9, 2.0) << "peak mobilised friction angle " << peak << "°";
+  EXPECT_NEAR(peak, 29.9, 1.0) << "peak mobilised friction angle " << peak << "°";
 }
 
 // §4.1: the particle parameters of Table 2 were chosen so that a numerical direct shear test of
 // the footing sand gives the laboratory peak friction angle, 41° (D_r 70 %). fedem's CI direct
 // shear (cases/ci/direct_shear_footing_sand.yaml: a 150 mm box of 2238 deposited spheres at
-// 20× D50, σ_n = 50 kPa, η_r = 0.1) must reproduce it within 2°, the accuracy asked of the
-// triaxial calibration above. KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the measured
+// 20× D50, σ_n = 50 kPa, η_r = 0.1) must reproduce it within 2° (twice the accuracy asked of the
+// triaxial calibration above, for a cell half its size). KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the measured
 // peak is 37.5° (34.8° with seed 2; figures and the rolling-limit sweep in the case file); the
 // parameters were not tuned to pass. Once the statement holds, CTest reports this test as
 // failed: drop WILL_FAIL.
