@@ -72,11 +72,11 @@ outputs:
     - {name: member0, point: [0.01684, 0.01875, 0.0304], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
 references:
   # fedem's own run of this case (header of the CSV). Tolerance: 35 % of the largest force on the
-  # converged stage ends, from the measured scatter between samples: with n = 1 and the
-  # frictionless pack (session 5), seeds 11-14 (same build) ended their pulls at 4244-7746 N/m
-  # (2.5 mm) and 9136-10967 N/m (5 mm) against 4942 and 8551 N/m for seed 49, a largest deviation
-  # of 33 % of the reference's largest force (20 % in the 93 kPa case; with n = 10 and the old
-  # pack it was 30 % and 25 %). Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
+  # converged stage ends, from the measured scatter between samples: with η_r = 0.05 (session 6,
+  # reference remade), seeds 11-14 (same build) ended their pulls at 5201-7590 N/m (2.5 mm) and
+  # 7607-9780 N/m (5 mm) against 5005 and 8529 N/m for seed 49, a largest deviation of 30 % of the
+  # reference's largest force (21 % in the 93 kPa case; at η_r = 0.1, session 5: 33 % and 20 %;
+  # with n = 10 and the old pack: 30 % and 25 %). Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
   # machine, but any change of round-off (another compiler, a reordered sum) drifts the granular
   # trajectory to a different, equivalent arrangement, and at 871 spheres that is as different as
   # another seed. Measured: the session-2 references came from a -march=native build (875 spheres

@@ -72,10 +72,10 @@ outputs:
     - {name: member0, point: [0.01684, 0.01875, 0.0304], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
 references:
   # fedem's own run of this case (header of the CSV). Tolerance: 35 % of the largest force on the
-  # converged stage ends, from the measured scatter between samples: with n = 1 and the
-  # frictionless pack (session 5), seeds 11-14 (same build) ended their pulls at 5880-9660 N/m
-  # (2.5 mm) and 12881-15798 N/m (5 mm) against 7034 and 13146 N/m for seed 49, a largest
-  # deviation of 20 % of the reference's largest force (33 % in the 49 kPa case). Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
+  # converged stage ends, from the measured scatter between samples: with η_r = 0.05 (session 6,
+  # reference remade), seeds 11-14 (same build) ended their pulls at 5789-9442 N/m (2.5 mm) and
+  # 12187-15505 N/m (5 mm) against 6650 and 13119 N/m for seed 49, a largest deviation of 21 % of
+  # the reference's largest force (30 % in the 49 kPa case; at η_r = 0.1, session 5: 20 %). Why a sample-to-sample bound: a run is bitwise reproducible with one build on one
   # machine, but any change of round-off (another compiler, a reordered sum) drifts the granular
   # trajectory to a different, equivalent arrangement, and at 871 spheres that is as different as
   # another seed. Measured: the session-2 references came from a -march=native build (875 spheres

@@ -97,12 +97,13 @@ references:
   # Measure rms_rel (RMS of the difference over the reference's largest value): the curve rises
   # from 0 to 25° within the first 1 % of strain, so a sample that reaches it a little later
   # differs by several degrees at a point there while the curves agree elsewhere. Tolerance from
-  # the measured scatter between samples: seeds 2, 3, 4 against seed 1, shear stage only, gave
-  # rms_rel 0.018, 0.038, 0.021 (max_rel 0.039, 0.075, 0.060; peaks 30.9°, 31.5°, 30.5° against
-  # 30.3°), so 0.06 (1.6 × the largest). Before from_stage the same runs gave 0.027, 0.051, 0.027
-  # and the identical run 0.018 (max_rel 0.24) from the consolidation records.
+  # the measured scatter between samples: with η_r = 0.05 (session 6, reference remade), seeds 2,
+  # 3, 4 against seed 1, shear stage only, gave rms_rel 0.057, 0.037, 0.027 (max_rel 0.128,
+  # 0.079, 0.067; peaks 27.1°, 28.2°, 27.6° against 27.9°), so 0.09 (1.6 × the largest, the rule
+  # used before). At η_r = 0.1 the same seeds gave 0.018, 0.038, 0.021 and the tolerance was 0.06:
+  # the lower rolling limit spreads the samples more.
   - {name: ci_reference, file: reference/triaxial_pullout_sand.csv, x: axial_strain, y: friction_angle,
-     tolerance: 0.06, tolerance_measure: rms_rel, from_stage: shear}
+     tolerance: 0.09, tolerance_measure: rms_rel, from_stage: shear}
 #
 # Measured in session 2 (`fedem-run cases/ci-pending/triaxial_pullout_sand.yaml --threads 2`, on that
 # session's machine; this session's runs are in the references' comments above):
