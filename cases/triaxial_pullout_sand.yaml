@@ -32,15 +32,18 @@
 #   servo gain 0.3, max speed 0.05 m/s (wall defaults).
 #
 # Run time measured (session 6, `fedem-run cases/triaxial_pullout_sand.yaml --threads 1`,
-# OMP_WAIT_POLICY=passive, 2-core machine at load 1.5-2.9 with other work): 290 s CPU, 316 s wall;
-# 16,191 spheres packed to porosity 0.3900 in 33,520 DE steps, consolidation 2500 steps, shear
-# 91,228 steps (0.24 s), exit 0.
-# Measured result (same run): peak mobilised friction angle 32.3° at 4.1 % axial strain (paper's
-# calibration target 29.9°: +2.4°), 32.0° at 3 %, 30.0° at 10 %, 29.5° at 12 %; volumetric strain
-# +0.18 % (contraction) at 1 %, −4.5 % (dilation) at 12 %. σ3 on the servo walls rose to 52-53 kPa
-# during the shear (the walls' speed cap lags the dilation; sin φ uses the measured σ1 and σ3).
-# The CI cube (10 diameters a side) peaks at 30.3-31.5° over four seeds, later (3-8 % strain);
-# this cell, 2:1 and 20 diameters wide, peaks higher and earlier.
+# OMP_WAIT_POLICY=passive, 2-core machine): with this file (η_r = 0.05) 389 s CPU, 868 s wall at
+# load 4-7 (other runs and builds); 16,191 spheres packed to porosity 0.3900 in 30,920 DE steps,
+# consolidation 3300 steps, shear 92,053 steps (0.24 s), exit 0. With η_r = 0.1 at load 1.5-2.9:
+# 290 s CPU, 316 s wall (33,520 packing steps).
+# Measured result (η_r = 0.05, seed 1): peak mobilised friction angle 29.7° at 2.8 % axial strain
+# (target 29.9°), 28.8° at 5 %, 27.5° at 10 %, 26.8° at 12 %; volumetric strain +0.18 %
+# (contraction) at 1 %, −3.8 % (dilation) at 12 %; seed 2: peak 29.5° at 2.9 %. With η_r = 0.1:
+# 32.3° at 4.1 %, 30.0° at 10 %, 29.5° at 12 %, −4.5 % at 12 %. σ3 on the servo walls rose to
+# 50-53 kPa during the shear (the walls' speed cap lags the dilation; sin φ uses the measured σ1
+# and σ3). The CI cube (10 diameters a side) peaks about 2° lower than this cell with the same
+# parameters (27.1-28.2° over four seeds at η_r = 0.05, 30.3-31.5° at 0.1): the calibration and
+# its test (tests/regression, regression_full_triaxial_pullout_sand) use this cell.
 run:
   gravity: [0, 0, 0]
   local_damping: 0.2           # Table 1
