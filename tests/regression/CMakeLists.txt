@@ -29,13 +29,14 @@ endforeach()
 
 # The calibration cell of the pullout sand (cases/triaxial_pullout_sand.yaml, the full case: the
 # paper's 29.9° is a statement about it, not about the CI cube; paper_statements_test.cpp says
-# why). About 5 CPU minutes on one thread; a fixture of the triaxial statement test.
+# why). About 5 CPU minutes on one thread, the longest test: a high COST starts it first under
+# ctest -j. A fixture of the triaxial statement test.
 set(_full_triaxial ${CMAKE_CURRENT_BINARY_DIR}/full_triaxial_pullout_sand)
 add_test(NAME regression_full_triaxial_pullout_sand
          COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
                  $<TARGET_FILE:fedem-run> ${PROJECT_SOURCE_DIR}/cases/triaxial_pullout_sand.yaml --threads 1
                  -o ${_full_triaxial}/out.h5 --overwrite --quiet)
-set_tests_properties(regression_full_triaxial_pullout_sand PROPERTIES LABELS "regression;de" TIMEOUT 1800
+set_tests_properties(regression_full_triaxial_pullout_sand PROPERTIES LABELS "regression;de" TIMEOUT 1800 COST 1000
                      FIXTURES_SETUP ci_full_triaxial_pullout_sand)
 file(MAKE_DIRECTORY ${_full_triaxial})
 
