@@ -53,6 +53,12 @@ void ContactAdjacency::build(const ContactList& contacts, Index particle_count) 
   // Contacts in increasing order: each particle's entries come out sorted by contact index.
   for (Index c = 0; c < contacts.size(); ++c)
     b_entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(contacts.b[static_cast<std::size_t>(c)])]++)] = c;
+  b_reach.assign(static_cast<std::size_t>(particle_count) + 1, -1);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(particle_count); ++i) {
+    Index reach = b_reach[i];
+    for (Index c = first[i]; c < first[i + 1]; ++c) reach = std::max(reach, contacts.b[static_cast<std::size_t>(c)]);
+    b_reach[i + 1] = reach;
+  }
 }
 
 }  // namespace fedem::de

@@ -218,6 +218,8 @@ StepArrays Solver::step_arrays() {
   s.integrate = {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.force.data(), p.torque.data(),
                  p.mass.data(), p.inertia.data(), p.radius.data(), p.flags.data(), position_at_build_.data(),
                  settings_.gravity, dt_, settings_.local_damping};
+  s.sum_force = pair_sum_force_.data();
+  s.sum_torque = pair_sum_torque_.data();
   s.dt = dt_;
   return s;
 }
@@ -380,12 +382,95 @@ void Solver::advance_walls() {
   }
 }
 
+template <Rolling R, bool Finite>
+void Solver::fused_step() {
+  // compute_forces() + integrate() in one pass over the rows (fused_rows): each particle is
+  // summed and moved right after its last contact is computed. The same operations in the
+  // same order as the separate passes, so the same results for any thread count.
+  if (materials_.revision() != params_revision_) update_contact_parameters();
+  const Index n = particles_.size();
+  if (pair_sum_force_.size() != static_cast<std::size_t>(n)) {
+    pair_sum_force_.assign(static_cast<std::size_t>(n), Vec3::Zero());
+    pair_sum_torque_.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  }
+  const Index* const first = adjacency_.first.data();
+  const Index* const reach = adjacency_.b_reach.data();
+  const StepArrays s = step_arrays();
+  // Thread u's rows [lo, hi) and the particles [lo, own_from) it leaves for after the barrier.
+  const auto share = [&](int u, int nt) {
+    const auto [lo, hi] = balanced_rows(first, n, u, nt);
+    const Index own_from = std::clamp(reach[lo] + 1, lo, hi);
+    return std::array<std::size_t, 3>{static_cast<std::size_t>(lo), static_cast<std::size_t>(hi),
+                                      static_cast<std::size_t>(own_from)};
+  };
+  double max_ratio = 0.0, max_travel2 = max_travel2_, max_step_ratio = 0.0;
+  Index pair_touching = 0, wall_touching = 0;
+  int bad = 0;
+#pragma omp parallel reduction(max : max_ratio, max_travel2, max_step_ratio) reduction(+ : pair_touching, wall_touching) \
+    reduction(| : bad) if (n > kParallelMin)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    StepTotals mine;
+    const auto [lo, hi, own_from] = share(t, nt);
+#if FEDEM_PAIR_AVX2
+    if (wide_lanes_) fused_rows_avx2<R, Finite>(s, lo, hi, own_from, mine);
+    else fused_rows_portable<R, Finite>(s, lo, hi, own_from, mine);
+#else
+    fused_rows_portable<R, Finite>(s, lo, hi, own_from, mine);
+#endif
+    if (nt > 1) {
+      // The particles every thread left, [lo_u, own_from_u) for u = 1 .. nt − 1 one after the
+      // other, shared out evenly: all contacts are computed now.
+#pragma omp barrier
+      std::size_t total = 0;
+      for (int u = 1; u < nt; ++u) {
+        const auto r = share(u, nt);
+        total += r[2] - r[0];
+      }
+      const std::size_t from = total * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+      const std::size_t to = total * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+      std::size_t offset = 0;
+      for (int u = 1; u < nt; ++u) {
+        const auto r = share(u, nt);
+        const std::size_t a = std::max(from, offset), b = std::min(to, offset + (r[2] - r[0]));
+        if (a < b) {
+#if FEDEM_PAIR_AVX2
+          if (wide_lanes_) integrate_range_avx2<true>(s, r[0] + (a - offset), r[0] + (b - offset), mine);
+          else integrate_range_portable<true>(s, r[0] + (a - offset), r[0] + (b - offset), mine);
+#else
+          integrate_range_portable<true>(s, r[0] + (a - offset), r[0] + (b - offset), mine);
+#endif
+        }
+        offset += r[2] - r[0];
+      }
+    }
+    max_ratio = mine.max_ratio;
+    pair_touching = mine.pair_touching;
+    wall_touching = mine.wall_touching;
+    max_travel2 = mine.max_travel2;
+    max_step_ratio = mine.max_step_ratio;
+    bad = mine.bad;
+  }
+  stats_.max_overlap_ratio = max_ratio;
+  stats_.pair_contacts = pair_touching;
+  stats_.wall_contacts = wall_touching;
+  wall_totals();
+  finish_step({max_travel2, max_step_ratio, bad});
+}
+
 void Solver::step() {
-  // compute_forces() + integrate() with the per-particle sum fused into the integration (one
-  // pass over the particles instead of two; the same operations in the same order).
   begin_step();
-  compute_contact_forces();
-  integrate_all<true>();
+  if (rolling_) {
+    if (finite_walls_) fused_step<Rolling::kOn, true>();
+    else fused_step<Rolling::kOn, false>();
+  } else {
+    if (finite_walls_) fused_step<Rolling::kOff, true>();
+    else fused_step<Rolling::kOff, false>();
+  }
   advance_walls();
 }
 

@@ -318,6 +318,16 @@ struct GatherArrays {
   Vec3* torque;  // out: resultant contact moment [N m]
 };
 
+/// Adds particle i's touching wall contacts, in contact order, to f and t.
+[[gnu::always_inline]] inline void add_wall_contacts(const GatherArrays& s, std::size_t i, Vec3& f, Vec3& t) {
+  for (Index c = s.wall_first[i]; c < s.wall_first[i + 1]; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    if (s.wall_stiffness[k] <= 0.0) continue;
+    f += s.wall_force[k];
+    t += s.wall_torque[k];
+  }
+}
+
 /// Particle i's resultant, its contacts summed in contact order (race-free, deterministic):
 /// first those where it is B (they precede its own row in the (a, b)-sorted list), then its
 /// row as A, then its wall contacts.
@@ -333,49 +343,53 @@ struct GatherArrays {
     f += s.pair_force[k];
     t += s.torque_a[k];
   }
-  for (Index c = s.wall_first[i]; c < s.wall_first[i + 1]; ++c) {
-    const auto k = static_cast<std::size_t>(c);
-    if (s.wall_stiffness[k] <= 0.0) continue;
-    f += s.wall_force[k];
-    t += s.wall_torque[k];
-  }
+  add_wall_contacts(s, i, f, t);
   s.force[i] = f;
   s.torque[i] = t;
 }
 
-/// Contacts of the pair list [c0, c1): screened for touching (branch-free), the ones that
-/// stopped touching cleared, the touching ones run through the law W at a time.
+/// Contacts per block of the pair kernel's touching screen.
+constexpr Index kPairBlock = 256;
+
+/// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened for touching
+/// (branch-free), the ones that stopped touching cleared, the touching ones run through the
+/// law W at a time. Returns how many touch; they are active[0..m), in contact order.
+template <Rolling R, int W>
+[[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
+                                               Index* active) {
+  Index ended[kPairBlock];
+  Index m = 0, e = 0;
+  for (Index c = b0; c < b1; ++c) {
+    const auto k = static_cast<std::size_t>(c);
+    const auto i = static_cast<std::size_t>(s.a[k]), j = static_cast<std::size_t>(s.b[k]);
+    const double reach = s.radius[i] + s.radius[j];
+    const int touch = !((s.position[i] - s.position[j]).squaredNorm() >= reach * reach);
+    active[m] = c;
+    m += touch;
+    ended[e] = c;
+    e += (1 - touch) & static_cast<int>(s.stiffness[k] != 0.0);
+  }
+  // Not touching any more: the contact ends and forgets its history (the outputs of one
+  // that ended earlier are already zero).
+  for (Index q = 0; q < e; ++q) {
+    const auto k = static_cast<std::size_t>(ended[q]);
+    s.history[k] = ContactHistory{};
+    s.force[k].setZero();
+    s.torque_a[k].setZero();
+    s.torque_b[k].setZero();
+    s.stiffness[k] = 0.0;
+  }
+  if (m > 0) pair_chunk<R, W>(s, active, m, dt, max_ratio);
+  return m;
+}
+
+/// Contacts of the pair list [c0, c1), block by block.
 template <Rolling R, int W>
 [[gnu::always_inline]] inline void pair_entries(const PairArrays& s, Index c0, Index c1, double dt, double& max_ratio,
                                                 Index& touching) {
-  constexpr Index kChunk = 256;
-  Index active[kChunk], ended[kChunk];
-  for (Index b0 = c0; b0 < c1; b0 += kChunk) {
-    const Index b1 = std::min(b0 + kChunk, c1);
-    Index m = 0, e = 0;
-    for (Index c = b0; c < b1; ++c) {
-      const auto k = static_cast<std::size_t>(c);
-      const auto i = static_cast<std::size_t>(s.a[k]), j = static_cast<std::size_t>(s.b[k]);
-      const double reach = s.radius[i] + s.radius[j];
-      const int touch = !((s.position[i] - s.position[j]).squaredNorm() >= reach * reach);
-      active[m] = c;
-      m += touch;
-      ended[e] = c;
-      e += (1 - touch) & static_cast<int>(s.stiffness[k] != 0.0);
-    }
-    // Not touching any more: the contact ends and forgets its history (the outputs of one
-    // that ended earlier are already zero).
-    for (Index q = 0; q < e; ++q) {
-      const auto k = static_cast<std::size_t>(ended[q]);
-      s.history[k] = ContactHistory{};
-      s.force[k].setZero();
-      s.torque_a[k].setZero();
-      s.torque_b[k].setZero();
-      s.stiffness[k] = 0.0;
-    }
-    touching += m;
-    if (m > 0) pair_chunk<R, W>(s, active, m, dt, max_ratio);
-  }
+  Index active[kPairBlock];
+  for (Index b0 = c0; b0 < c1; b0 += kPairBlock)
+    touching += pair_block<R, W>(s, b0, std::min(b0 + kPairBlock, c1), dt, max_ratio, active);
 }
 
 /// Everything one step of a thread's share reads and writes.
@@ -384,6 +398,9 @@ struct StepArrays {
   WallArrays wall;
   GatherArrays gather;
   IntegrateArrays integrate;
+  // The fused step's running sums of each particle's pair contacts (zero between steps).
+  Vec3* sum_force;   // [N]
+  Vec3* sum_torque;  // [N m]
   double dt;
 };
 
@@ -437,6 +454,79 @@ template <int W, bool Gather>
   queue.finish(s.integrate, t);
 }
 
+/// Particle i's wall contacts.
+template <Rolling R, bool Finite>
+[[gnu::always_inline]] inline void particle_walls(const StepArrays& s, std::size_t i, StepTotals& t) {
+  for (Index c = s.gather.wall_first[i]; c < s.gather.wall_first[i + 1]; ++c)
+    t.wall_touching += wall_contact<R, Finite>(s.wall, static_cast<std::size_t>(c), s.dt, t.max_ratio);
+}
+
+/// Adds the touching pair contacts active[0..m) (in contact order) to the running sums of
+/// their particles in [own_from, hi): F and the moment on A to A's, −F and the moment on B to
+/// B's. Contacts are met in increasing order, so a particle's sum takes its contacts in the
+/// order gather_particle does (as B, then its row as A): the same sum, bitwise. (It skips
+/// the non-touching contacts, whose zero outputs leave a sum from +0 unchanged.)
+[[gnu::always_inline]] inline void sum_pairs(const StepArrays& s, const Index* active, Index m, std::size_t own_from,
+                                             std::size_t hi) {
+  const PairArrays& p = s.pair;
+  for (Index q = 0; q < m; ++q) {
+    const auto c = static_cast<std::size_t>(active[q]);
+    const auto i = static_cast<std::size_t>(p.a[c]), j = static_cast<std::size_t>(p.b[c]);
+    if (i >= own_from) {
+      s.sum_force[i] += p.force[c];
+      s.sum_torque[i] += p.torque_a[c];
+    }
+    if (j >= own_from && j < hi) {
+      s.sum_force[j] -= p.force[c];
+      s.sum_torque[j] += p.torque_b[c];
+    }
+  }
+}
+
+/// Particle i's resultant from its running sum (which restarts at zero) and its walls.
+[[gnu::always_inline]] inline void finish_sum(const StepArrays& s, std::size_t i) {
+  Vec3 f = s.sum_force[i], t = s.sum_torque[i];
+  s.sum_force[i].setZero();
+  s.sum_torque[i].setZero();
+  add_wall_contacts(s.gather, i, f, t);
+  s.gather.force[i] = f;
+  s.gather.torque[i] = t;
+}
+
+/// A thread's rows [lo, hi) of a fused step: the pair contacts block by block and, as soon as
+/// particle i's row is complete, its wall contacts and (for i ≥ own_from) its resultant and
+/// leapfrog. Since every pair has a < b, the contacts of i are in rows ≤ i, and rows after i
+/// never read i: its update can follow its row at once, while its data are still in cache.
+/// Particles [lo, own_from) are B of some contact of an earlier thread's rows; their update
+/// waits for the step's barrier (an earlier thread still reads their state and writes their
+/// contacts) and sums their contacts with gather_particle.
+template <Rolling R, bool Finite, int W>
+[[gnu::always_inline]] inline void fused_rows(const StepArrays& s, std::size_t lo, std::size_t hi, std::size_t own_from,
+                                              StepTotals& t) {
+  const Index* const first = s.gather.first;
+  Index active[kPairBlock];
+  IntegrateQueue<W> queue(t);
+  std::size_t next = lo;  // first particle whose row is not yet known complete
+  for (Index b0 = first[lo];; b0 += kPairBlock) {
+    const Index b1 = std::min(b0 + kPairBlock, first[hi]);
+    if (b0 < b1) {
+      const Index m = pair_block<R, W>(s.pair, b0, b1, s.dt, t.max_ratio, active);
+      t.pair_touching += m;
+      sum_pairs(s, active, m, own_from, hi);
+    }
+    // The rows that end in the blocks done so far (all of them after the last block).
+    for (; next < hi && first[next + 1] <= b1; ++next) {
+      particle_walls<R, Finite>(s, next, t);
+      if (next >= own_from) {
+        finish_sum(s, next);
+        queue.push(s.integrate, next);
+      }
+    }
+    if (b1 == first[hi]) break;
+  }
+  queue.finish(s.integrate, t);
+}
+
 // The kernels compiled with the build's instructions, and (x86-64) with AVX2 instructions,
 // four lanes, for CPUs that have them: bitwise the same results (the same IEEE operations lane
 // by lane, and no FMA: the target "avx2" alone does not enable FMA contraction).
@@ -448,6 +538,10 @@ template <bool Gather>
 void integrate_range_portable(const StepArrays& s, std::size_t lo, std::size_t hi, StepTotals& t) {
   integrate_range<kPortableLanes, Gather>(s, lo, hi, t);
 }
+template <Rolling R, bool Finite>
+void fused_rows_portable(const StepArrays& s, std::size_t lo, std::size_t hi, std::size_t own_from, StepTotals& t) {
+  fused_rows<R, Finite, kPortableLanes>(s, lo, hi, own_from, t);
+}
 #if FEDEM_PAIR_AVX2
 template <Rolling R>
 __attribute__((target("avx2"))) void pair_entries_avx2(const PairArrays& s, Index c0, Index c1, double dt,
@@ -458,6 +552,11 @@ template <bool Gather>
 __attribute__((target("avx2"))) void integrate_range_avx2(const StepArrays& s, std::size_t lo, std::size_t hi,
                                                           StepTotals& t) {
   integrate_range<4, Gather>(s, lo, hi, t);
+}
+template <Rolling R, bool Finite>
+__attribute__((target("avx2"))) void fused_rows_avx2(const StepArrays& s, std::size_t lo, std::size_t hi,
+                                                     std::size_t own_from, StepTotals& t) {
+  fused_rows<R, Finite, 4>(s, lo, hi, own_from, t);
 }
 #endif
 

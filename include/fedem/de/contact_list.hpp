@@ -43,6 +43,9 @@ struct ContactAdjacency {
   std::vector<Index> first;     ///< size particles + 1
   std::vector<Index> b_offset;  ///< size particles + 1
   std::vector<Index> b_entry;   ///< contact indices
+  /// Size particles + 1: the largest B among the contacts of rows < i (−1 if none). Particles
+  /// above b_reach[i] are touched by no contact before row i (the fused step's thread split).
+  std::vector<Index> b_reach;
 
   void build(const ContactList& contacts, Index particle_count);
 };

@@ -119,6 +119,7 @@ class Solver {
   void wall_totals();
   void gather_forces();
   template <bool Gather> void integrate_all();  // Gather: sum each particle's contacts first
+  template <Rolling R, bool Finite> void fused_step();  // contacts, sum and leapfrog in one pass
   detail::StepArrays step_arrays();
   void finish_step(const StepChecks& checks);
   void rebuild_neighbors();
@@ -139,6 +140,8 @@ class Solver {
   std::vector<Vec3> position_at_build_;
   std::vector<Vec3> wall_point_at_build_;
   std::vector<Index> build_a_, build_b_;
+  // The fused step's running sums of each particle's pair contacts [N], [N m]: zero between steps.
+  std::vector<Vec3> pair_sum_force_, pair_sum_torque_;
   // Per-contact law parameters (Eqs. 5, 6, 9, 10), functions of the radii and materials only:
   // made at each list build and whenever the material table changes (its revision moves).
   std::vector<ContactParameters> pair_params_, wall_params_;

@@ -76,6 +76,16 @@ TEST(ContactAdjacency, ListsEachParticlesContactsInContactOrder) {
   EXPECT_TRUE(as_b(2).empty());
   EXPECT_EQ(as_b(3), (std::vector<Index>{1, 2, 3}));
   EXPECT_TRUE(as_b(4).empty());
+  // Largest B of the rows before i: none before row 0, pairs (0,1), (0,3) before row 1, ...
+  EXPECT_EQ(adj.b_reach, (std::vector<Index>{-1, 3, 3, 3, 3, 3}));
+}
+
+TEST(ContactAdjacency, ReachOfEarlierRowsIsTheirLargestB) {
+  ContactList list;
+  list.rebuild({0, 1, 1, 3}, {2, 2, 4, 5});
+  ContactAdjacency adj;
+  adj.build(list, 6);
+  EXPECT_EQ(adj.b_reach, (std::vector<Index>{-1, 2, 4, 4, 4, 5, 5}));
 }
 
 TEST(ContactList, RebuildKeepsTheStiffnessOfTheLastEvaluationForSurvivingPairs) {
