@@ -6,6 +6,7 @@
 /// the one-at-a-time forms and independent of the lane count and the thread count.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -48,20 +49,86 @@ template <class D, class S, class T, std::size_t... L>
 [[gnu::always_inline]] inline D gather(const S* base, T S::*field, const std::size_t* idx, std::index_sequence<L...>) {
   return D{(base[idx[L]].*field)...};
 }
+/// The 3-vectors at p[0..W) (three consecutive doubles each, as Vec3 stores them) as a pack
+/// of 3-vectors: each (x, y) pair is loaded whole and the pairs are transposed, z is loaded
+/// lane by lane. Data movement only: the values are those of the lane-by-lane loads.
+template <class D>
+[[gnu::always_inline]] inline lanes::V3<D> load3(const double* const* p) {
+  constexpr int W = sizeof(D) / sizeof(double);
+  using D2 = typename lanes::Pack<2>::D;
+  const auto pair = [](const double* q) {
+    D2 r;
+    std::memcpy(&r, q, sizeof r);
+    return r;
+  };
+  if constexpr (W == 4) {
+    const D lo = __builtin_shufflevector(pair(p[0]), pair(p[2]), 0, 1, 2, 3);  // x0 y0 x2 y2
+    const D hi = __builtin_shufflevector(pair(p[1]), pair(p[3]), 0, 1, 2, 3);  // x1 y1 x3 y3
+    return {__builtin_shufflevector(lo, hi, 0, 4, 2, 6), __builtin_shufflevector(lo, hi, 1, 5, 3, 7),
+            D{p[0][2], p[1][2], p[2][2], p[3][2]}};
+  } else if constexpr (W == 2) {
+    const D2 a = pair(p[0]), b = pair(p[1]);
+    return {__builtin_shufflevector(a, b, 0, 2), __builtin_shufflevector(a, b, 1, 3), D{p[0][2], p[1][2]}};
+  } else {
+    lanes::V3<D> r;
+    for (int l = 0; l < W; ++l) {
+      r.x[l] = p[l][0];
+      r.y[l] = p[l][1];
+      r.z[l] = p[l][2];
+    }
+    return r;
+  }
+}
+
+/// Lane l of v into the three doubles at p[l], l = 0..W (the transpose of load3). Lanes that
+/// share an address must hold the same vector.
+template <class D>
+[[gnu::always_inline]] inline void store3(double* const* p, const lanes::V3<D>& v) {
+  constexpr int W = sizeof(D) / sizeof(double);
+  using D2 = typename lanes::Pack<2>::D;
+  const auto put = [](double* q, const D2& r) { std::memcpy(q, &r, sizeof r); };
+  if constexpr (W == 4) {
+    const D lo = __builtin_shufflevector(v.x, v.y, 0, 4, 2, 6);  // x0 y0 x2 y2
+    const D hi = __builtin_shufflevector(v.x, v.y, 1, 5, 3, 7);  // x1 y1 x3 y3
+    put(p[0], __builtin_shufflevector(lo, lo, 0, 1));
+    put(p[1], __builtin_shufflevector(hi, hi, 0, 1));
+    put(p[2], __builtin_shufflevector(lo, lo, 2, 3));
+    put(p[3], __builtin_shufflevector(hi, hi, 2, 3));
+  } else if constexpr (W == 2) {
+    put(p[0], __builtin_shufflevector(v.x, v.y, 0, 2));
+    put(p[1], __builtin_shufflevector(v.x, v.y, 1, 3));
+  } else {
+    for (int l = 0; l < W; ++l) {
+      p[l][0] = v.x[l];
+      p[l][1] = v.y[l];
+    }
+  }
+  for (int l = 0; l < W; ++l) p[l][2] = v.z[l];
+}
+
+/// base[idx[l]] (or its member `field`) for l = 0..W as a pack of 3-vectors, and back.
 template <class D, std::size_t... L>
 [[gnu::always_inline]] inline lanes::V3<D> gather3(const Vec3* base, const std::size_t* idx, std::index_sequence<L...>) {
-  return {D{base[idx[L]].x()...}, D{base[idx[L]].y()...}, D{base[idx[L]].z()...}};
+  const double* const p[] = {base[idx[L]].data()...};
+  return load3<D>(p);
 }
 template <class D, class S, std::size_t... L>
 [[gnu::always_inline]] inline lanes::V3<D> gather3(const S* base, Vec3 S::*field, const std::size_t* idx,
                                                    std::index_sequence<L...>) {
-  return {D{(base[idx[L]].*field).x()...}, D{(base[idx[L]].*field).y()...}, D{(base[idx[L]].*field).z()...}};
+  const double* const p[] = {(base[idx[L]].*field).data()...};
+  return load3<D>(p);
 }
-
-/// Lane l of a pack of 3-vectors into a Vec3.
-template <class D>
-[[gnu::always_inline]] inline void scatter3(Vec3& out, int l, const lanes::V3<D>& a) {
-  out = Vec3(a.x[l], a.y[l], a.z[l]);
+template <class D, std::size_t... L>
+[[gnu::always_inline]] inline void scatter3(Vec3* base, const std::size_t* idx, const lanes::V3<D>& v,
+                                            std::index_sequence<L...>) {
+  double* const p[] = {base[idx[L]].data()...};
+  store3<D>(p, v);
+}
+template <class D, class S, std::size_t... L>
+[[gnu::always_inline]] inline void scatter3(S* base, Vec3 S::*field, const std::size_t* idx, const lanes::V3<D>& v,
+                                            std::index_sequence<L...>) {
+  double* const p[] = {(base[idx[L]].*field).data()...};
+  store3<D>(p, v);
 }
 
 /// What the pair kernel reads and writes (the solver's arrays).
@@ -132,16 +199,13 @@ template <Rolling R, int W>
   const V3<D> tb = lanes::cross(arm_b, -f) - m;
   const D ratio = g.overlap / lanes::select(rj < ri, rj, ri);  // overlap / std::min(ri, rj)
   max_ratio = lanes::select(max_ratio < ratio, ratio, max_ratio);  // std::max(max_ratio, ratio)
-  for (int l = 0; l < W; ++l) {
-    ContactHistory& hc = s.history[c[l]];
-    scatter3(hc.shear_force, l, h.shear_force);
-    if constexpr (R == Rolling::kOn) scatter3(hc.rolling_angle, l, h.rolling_angle);
-    scatter3(hc.normal, l, h.normal);
-    scatter3(s.force[c[l]], l, f);
-    scatter3(s.torque_a[c[l]], l, ta);
-    scatter3(s.torque_b[c[l]], l, tb);
-    s.stiffness[c[l]] = cp.kn[l];
-  }
+  scatter3<D>(s.history, &ContactHistory::shear_force, c, h.shear_force, lane);
+  if constexpr (R == Rolling::kOn) scatter3<D>(s.history, &ContactHistory::rolling_angle, c, h.rolling_angle, lane);
+  scatter3<D>(s.history, &ContactHistory::normal, c, h.normal, lane);
+  scatter3<D>(s.force, c, f, lane);
+  scatter3<D>(s.torque_a, c, ta, lane);
+  scatter3<D>(s.torque_b, c, tb, lane);
+  for (int l = 0; l < W; ++l) s.stiffness[c[l]] = cp.kn[l];
 }
 
 /// The touching pair contacts active[0..m), W at a time (a short last group repeats its last
@@ -225,11 +289,9 @@ template <int W>
   const V3<D> v_new = lanes::select(fixed, v, v_free);
   const V3<D> w_new = lanes::select(fixed, w, w_free);
   const V3<D> x_new = x + (D{} + dt) * v_new;
-  for (int l = 0; l < W; ++l) {
-    scatter3(s.position[idx[l]], l, x_new);
-    scatter3(s.velocity[idx[l]], l, v_new);
-    scatter3(s.spin[idx[l]], l, w_new);
-  }
+  scatter3<D>(s.position, idx, x_new, lane);
+  scatter3<D>(s.velocity, idx, v_new, lane);
+  scatter3<D>(s.spin, idx, w_new, lane);
   const D v2 = lanes::squared_norm(v_new);
   const D state = (v2 + lanes::squared_norm(x_new)) + lanes::squared_norm(w_new);
   checks.bad |= ~(lanes::abs(state) <= std::numeric_limits<double>::max());  // not finite
