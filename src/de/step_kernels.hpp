@@ -364,6 +364,97 @@ template <Rolling R, bool Finite>
   return 1;
 }
 
+/// The touching contacts of particles with infinite walls k[0..W), one per lane: the
+/// operations of wall_contact<R, false> lane for lane, so results are bitwise the same. All
+/// inputs are gathered before any output is written, so a lane may repeat another's contact.
+template <Rolling R, int W>
+[[gnu::always_inline]] inline void wall_contacts_lanes(const WallArrays& s, const Index* k, double dt_scalar,
+                                                       typename lanes::Pack<W>::D& max_ratio) {
+  using D = typename lanes::Pack<W>::D;
+  using lanes::V3;
+  constexpr auto lane = std::make_index_sequence<W>{};
+  std::size_t c[W], i[W], w[W];
+  for (int l = 0; l < W; ++l) {
+    c[l] = static_cast<std::size_t>(k[l]);
+    i[l] = static_cast<std::size_t>(s.a[c[l]]);
+    w[l] = static_cast<std::size_t>(s.b[c[l]]);
+  }
+  const V3<D> x = gather3<D>(s.position, i, lane), v = gather3<D>(s.velocity, i, lane);
+  const V3<D> wa = gather3<D>(s.spin, i, lane);
+  const D r = gather<D>(s.radius, i, lane);
+  const V3<D> n = gather3<D>(s.walls, &Wall::normal, w, lane);
+  const V3<D> point = gather3<D>(s.walls, &Wall::point, w, lane);
+  const V3<D> wall_velocity = gather3<D>(s.walls, &Wall::velocity, w, lane);
+  const ContactParametersLanes<D> cp{gather<D>(s.params, &ContactParameters::kn, c, lane),
+                                     gather<D>(s.params, &ContactParameters::kt, c, lane),
+                                     gather<D>(s.params, &ContactParameters::friction, c, lane),
+                                     gather<D>(s.params, &ContactParameters::kr, c, lane),
+                                     gather<D>(s.params, &ContactParameters::rolling_limit, c, lane)};
+  ContactHistoryLanes<D> h;
+  h.shear_force = gather3<D>(s.history, &ContactHistory::shear_force, c, lane);
+  if constexpr (R == Rolling::kOn) h.rolling_angle = gather3<D>(s.history, &ContactHistory::rolling_angle, c, lane);
+  h.normal = gather3<D>(s.history, &ContactHistory::normal, c, lane);
+  const D dt = D{} + dt_scalar;
+  ContactGeometryLanes<D> g;
+  g.normal = n;
+  g.overlap = r - lanes::dot(x - point, n);  // r − Wall::distance(x)
+  const V3<D> arm_a = (-(r - 0.5 * g.overlap)) * n;  // contact point − x
+  g.relative_velocity = (v + lanes::cross(wa, arm_a)) - wall_velocity;
+  g.relative_spin = wa;
+  g.mean_spin_normal = 0.5 * lanes::dot(wa, n);
+  V3<D> f, m;
+  contact_law_lanes<R>(g, cp, h, dt, f, m);
+  const V3<D> ta = lanes::cross(arm_a, f) + m;
+  const D ratio = g.overlap / r;
+  max_ratio = lanes::select(max_ratio < ratio, ratio, max_ratio);  // std::max(max_ratio, ratio)
+  scatter3<D>(s.history, &ContactHistory::shear_force, c, h.shear_force, lane);
+  if constexpr (R == Rolling::kOn) scatter3<D>(s.history, &ContactHistory::rolling_angle, c, h.rolling_angle, lane);
+  scatter3<D>(s.history, &ContactHistory::normal, c, h.normal, lane);
+  scatter3<D>(s.force, c, f, lane);
+  scatter3<D>(s.torque_a, c, ta, lane);
+  for (int l = 0; l < W; ++l) s.stiffness[c[l]] = cp.kn[l];
+}
+
+/// Contacts [c0, c1) of the wall list, all with infinite walls: screened for touching as
+/// wall_contact does, the ones that stopped touching cleared, the touching ones run W at a
+/// time. Returns how many touch.
+template <Rolling R, int W>
+[[gnu::always_inline]] inline Index wall_entries(const WallArrays& s, Index c0, Index c1, double dt, double& max_ratio) {
+  constexpr Index kBlock = 256;
+  Index active[kBlock], ended[kBlock];
+  Index touching = 0;
+  typename lanes::Pack<W>::D ratio{};
+  for (Index b0 = c0; b0 < c1; b0 += kBlock) {
+    const Index b1 = std::min(b0 + kBlock, c1);
+    Index m = 0, e = 0;
+    for (Index c = b0; c < b1; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      const auto i = static_cast<std::size_t>(s.a[k]);
+      const double overlap = s.radius[i] - s.walls[static_cast<std::size_t>(s.b[k])].distance(s.position[i]);
+      const int touch = !(overlap <= 0.0);
+      active[m] = c;
+      m += touch;
+      ended[e] = c;
+      e += (1 - touch) & static_cast<int>(s.stiffness[k] != 0.0);
+    }
+    for (Index q = 0; q < e; ++q) {
+      const auto k = static_cast<std::size_t>(ended[q]);
+      s.history[k] = ContactHistory{};
+      s.force[k].setZero();
+      s.torque_a[k].setZero();
+      s.stiffness[k] = 0.0;
+    }
+    touching += m;
+    for (Index q = 0; q < m; q += W) {
+      Index k[W];
+      for (int l = 0; l < W; ++l) k[l] = active[std::min(q + l, m - 1)];
+      wall_contacts_lanes<R, W>(s, k, dt, ratio);
+    }
+  }
+  for (int l = 0; l < W; ++l) max_ratio = std::max(max_ratio, ratio[l]);
+  return touching;
+}
+
 /// What the per-particle sum of contact forces reads and writes.
 struct GatherArrays {
   const Index* b_offset;  // contacts where i is B: b_entry[b_offset[i] .. b_offset[i + 1])
@@ -474,7 +565,8 @@ struct StepTotals {
   int bad = 0;
 };
 
-/// Particles waiting for the leapfrog, W at a time.
+/// Particles waiting for the leapfrog, W at a time. They come in increasing order, one after
+/// another, so a full queue holds idx[0], idx[0] + 1, ... (contiguous loads and stores).
 template <int W>
 struct IntegrateQueue {
   std::size_t idx[W];
@@ -488,7 +580,9 @@ struct IntegrateQueue {
   [[gnu::always_inline]] void push(const IntegrateArrays& s, std::size_t i) {
     idx[size++] = i;
     if (size == W) {
-      integrate_lanes<W>(s, idx, wide);
+      std::size_t run[W];
+      for (int l = 0; l < W; ++l) run[l] = idx[0] + static_cast<std::size_t>(l);
+      integrate_lanes<W>(s, run, wide);
       size = 0;
     }
   }
@@ -576,9 +670,17 @@ template <Rolling R, bool Finite, int W>
       t.pair_touching += m;
       sum_pairs(s, active, m, own_from, hi);
     }
-    // The rows that end in the blocks done so far (all of them after the last block).
-    for (; next < hi && first[next + 1] <= b1; ++next) {
-      particle_walls<R, Finite>(s, next, t);
+    // The rows that end in the blocks done so far (all of them after the last block): their
+    // wall contacts, then their resultants and leapfrog.
+    std::size_t end = next;
+    while (end < hi && first[end + 1] <= b1) ++end;
+    if constexpr (Finite) {
+      for (std::size_t i = next; i < end; ++i) particle_walls<R, Finite>(s, i, t);
+    } else {
+      const Index* const wall_first = s.gather.wall_first;
+      t.wall_touching += wall_entries<R, W>(s.wall, wall_first[next], wall_first[end], s.dt, t.max_ratio);
+    }
+    for (; next < end; ++next) {
       if (next >= own_from) {
         finish_sum(s, next);
         queue.push(s.integrate, next);
