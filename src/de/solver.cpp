@@ -40,6 +40,39 @@ inline std::pair<fedem::Index, fedem::Index> balanced_rows(const fedem::Index* f
   return {row_at(t), row_at(t + 1)};
 }
 
+/// Row k of nt − 1 boundaries of the fused step's split (k = 0 and nt: 0 and n). A row costs
+/// its contacts plus one for its particle's sum and leapfrog (about a contact's work, perf on
+/// the benchmark bed): K(i) = first[i] + i. Thread k ≥ 1 leaves its first particles, those
+/// up to reach[lo] (B of earlier threads' contacts), D_k of them, for after the barrier,
+/// where all threads share them; its boundary moves back by (nt − k)/nt × D_k of cost, so
+/// that the threads reach the barrier together. Results do not depend on the split.
+inline fedem::Index shifted_boundary(const fedem::Index* first, const fedem::Index* reach, fedem::Index n, int k, int nt) {
+  using fedem::Index;
+  if (k <= 0) return 0;
+  if (k >= nt) return n;
+  const auto row_of_cost = [&](long long target) {  // smallest i with K(i) >= target
+    Index lo = 0, hi = n;
+    while (lo < hi) {
+      const Index mid = lo + (hi - lo) / 2;
+      if (static_cast<long long>(first[mid]) + mid < target) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  };
+  const long long total = static_cast<long long>(first[n]) + n;
+  const long long even = total * k / nt;
+  const Index b = row_of_cost(even);
+  const long long deferred = std::max<long long>(0, std::min<long long>(reach[b] + 1, n) - b);
+  return row_of_cost(even - deferred * (nt - k) / nt);
+}
+
+/// The boundaries made non-decreasing (on a small scene the shifts could cross).
+inline fedem::Index fused_boundary(const fedem::Index* first, const fedem::Index* reach, fedem::Index n, int k, int nt) {
+  fedem::Index b = 0;
+  for (int j = 1; j <= std::min(k, nt); ++j) b = std::max(b, shifted_boundary(first, reach, n, j, nt));
+  return b;
+}
+
 }  // namespace
 
 Solver::Solver(SolverSettings settings) : settings_(std::move(settings)) {
@@ -398,7 +431,7 @@ void Solver::fused_step() {
   const StepArrays s = step_arrays();
   // Thread u's rows [lo, hi) and the particles [lo, own_from) it leaves for after the barrier.
   const auto share = [&](int u, int nt) {
-    const auto [lo, hi] = balanced_rows(first, n, u, nt);
+    const Index lo = fused_boundary(first, reach, n, u, nt), hi = fused_boundary(first, reach, n, u + 1, nt);
     const Index own_from = std::clamp(reach[lo] + 1, lo, hi);
     return std::array<std::size_t, 3>{static_cast<std::size_t>(lo), static_cast<std::size_t>(hi),
                                       static_cast<std::size_t>(own_from)};
@@ -407,7 +440,7 @@ void Solver::fused_step() {
   Index pair_touching = 0, wall_touching = 0;
   int bad = 0;
 #pragma omp parallel reduction(max : max_ratio, max_travel2, max_step_ratio) reduction(+ : pair_touching, wall_touching) \
-    reduction(| : bad) if (n > kParallelMin)
+    reduction(| : bad) if (pairs_.size() > kParallelMinContacts)
   {
 #ifdef _OPENMP
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();

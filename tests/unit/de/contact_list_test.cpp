@@ -85,7 +85,8 @@ TEST(ContactAdjacency, ReachOfEarlierRowsIsTheirLargestB) {
   list.rebuild({0, 1, 1, 3}, {2, 2, 4, 5});
   ContactAdjacency adj;
   adj.build(list, 6);
-  EXPECT_EQ(adj.b_reach, (std::vector<Index>{-1, 2, 4, 4, 4, 5, 5}));
+  // Rows 0, 1, 3 reach B = 2, 4, 5; row 2 is empty.
+  EXPECT_EQ(adj.b_reach, (std::vector<Index>{-1, 2, 4, 4, 5, 5, 5}));
 }
 
 TEST(ContactList, RebuildKeepsTheStiffnessOfTheLastEvaluationForSurvivingPairs) {

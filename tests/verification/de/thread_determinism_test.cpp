@@ -78,3 +78,17 @@ TEST(ThreadDeterminism, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
   EXPECT_EQ(one.rebuilds, two.rebuilds);
   std::printf("%d contacts, %ld rebuilds\n", one.contacts, one.rebuilds);
 }
+
+TEST(ThreadDeterminism, ThreeThreadsGiveTheOneThreadResults) {
+  // More threads than cores: each thread past the first leaves the particles that an earlier
+  // thread's contacts reach for after the step's barrier, and those are shared out over all
+  // threads; the result must still be the one-thread one, bit for bit.
+  const State one = run_bed(1, 100);
+  const State three = run_bed(3, 100);
+  ASSERT_GT(one.contacts, 500);
+  EXPECT_EQ(one.checksum, three.checksum);
+  ASSERT_EQ(one.wall_forces.size(), three.wall_forces.size());
+  for (std::size_t w = 0; w < one.wall_forces.size(); ++w) EXPECT_EQ(one.wall_forces[w], three.wall_forces[w]) << "wall " << w;
+  EXPECT_EQ(one.kinetic, three.kinetic);
+  EXPECT_EQ(one.contacts, three.contacts);
+}
