@@ -286,7 +286,6 @@ void CoupledSolver::step() {
       fe_->add_node_stiffness(i, node_stiffness_[static_cast<std::size_t>(i)]);
   impulse_.average(interface_force_);
   fe_->external_forces() = interface_force_;
-  impulse_.average_magnitude(fe_->external_force_magnitudes());  // the residual ratio's gross load
   const auto t1 = Clock::now();
   fe_->step();
   const auto t2 = Clock::now();

@@ -45,7 +45,7 @@ void check_settings(const RelaxationSettings& s, const ElasticMaterial& material
 constexpr Index kParallelDofs = 16384;
 
 /// Sums over the dofs of one evaluated state (see step()).
-using StateSums = Eigen::Matrix<double, 7, 1>;  // r_f², (Kx)², P², v_fᵀ K Δx, v_fᵀ M v_f, x², G²
+using StateSums = Eigen::Matrix<double, 6, 1>;  // r_f², (Kx)², P², v_fᵀ K Δx, v_fᵀ M v_f, x²
 
 }  // namespace
 
@@ -57,8 +57,7 @@ RelaxationSolver::RelaxationSolver(Mesh mesh, const ElasticMaterial& material, R
   const Index ndof = 3 * mesh_.node_count();
   row_sums_ = stiffness_.absolute_row_sums();
   node_stiffness_ = Eigen::VectorXd::Zero(ndof);
-  u_ = v_ = internal_ = previous_internal_ = loads_ = external_ = external_gross_ = reactions_ = base_ =
-      Eigen::VectorXd::Zero(ndof);
+  u_ = v_ = internal_ = previous_internal_ = loads_ = external_ = reactions_ = base_ = Eigen::VectorXd::Zero(ndof);
   free_ = Eigen::VectorXd::Ones(ndof);
   group_of_dof_.assign(static_cast<std::size_t>(ndof), -1);
   if (settings_.mass == MassKind::kPhysical) {
@@ -239,7 +238,6 @@ void RelaxationSolver::step() {
   const double* kx = internal_.data();
   const double* p = loads_.data();
   const double* pe = external_.data();
-  const double* ge = external_gross_.data();
   const double* x = u_.data();
   const double* fr = free_.data();
   const double* m = mass_.data();
@@ -248,10 +246,9 @@ void RelaxationSolver::step() {
   const StateSums sums = deterministic_sum<StateSums>(ndof, StateSums::Zero(), [&](std::ptrdiff_t i) {
     const double load = p[i] + pe[i];
     const double r = load - kx[i];
-    const double gross = ge[i] > 0.0 ? std::abs(p[i]) + ge[i] : 0.0;  // G of the residual ratio
     StateSums s;
     s << fr[i] * r * r, kx[i] * kx[i], load * load, fr[i] * vv[i] * (kx[i] - kxp[i]), fr[i] * m[i] * vv[i] * vv[i],
-        x[i] * x[i], gross * gross;
+        x[i] * x[i];
     return s;
   });
   if (!sums.allFinite()) fail("non-finite displacements or forces");
@@ -262,7 +259,7 @@ void RelaxationSolver::step() {
       << " x the mesh diagonal (" << diagonal_ << " m), the relaxation is diverging";
     fail(s.str());
   }
-  const double scale = std::sqrt(std::max({sums(1), sums(2), sums(6)}));
+  const double scale = std::sqrt(std::max(sums(1), sums(2)));
   residual_ratio_ = scale > 0.0 ? std::sqrt(sums(0)) / scale : 0.0;
 
   const double dt = report_.step;

@@ -34,18 +34,6 @@ inline void add_nodal_shares(const FacetSet& facets, std::span<const FacetContac
   }
 }
 
-/// Add `weight` × the magnitudes |F_i| per component of the same shares to `nodal`: the gross
-/// interface load, which the FE residual ratio measures against (relaxation_solver.hpp).
-inline void add_nodal_share_magnitudes(const FacetSet& facets, std::span<const FacetContactRecord> contacts,
-                                       double weight, Eigen::VectorXd& nodal) {
-  for (const FacetContactRecord& c : contacts) {
-    const auto shares = quad_distribute_force(-weight * c.force, c.xi, c.eta);
-    const fe::QuadFace& q = facets.quad_nodes(c.quad);
-    for (std::size_t k = 0; k < 4; ++k)
-      nodal.segment<3>(3 * static_cast<Eigen::Index>(q[k])) += shares[k].cwiseAbs();
-  }
-}
-
 /// Gershgorin row bound of one contact's spring on a node's dofs, per unit share N_i:
 /// the contact adds N_i N_j (K_N n nᵀ + K_T (I − n nᵀ)) between nodes i and j, whose absolute
 /// row sum at dof a of node i is N_i (K_T + (K_N − K_T) |n_a| ‖n‖₁) ≤ N_i (1 + √3)/2 max(K_N, K_T)
@@ -70,18 +58,15 @@ class InterfaceImpulse {
  public:
   void resize(Index node_count) {
     impulse_ = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(node_count));
-    gross_ = impulse_;
     duration_ = 0.0;
   }
   void clear() {
     impulse_.setZero();
-    gross_.setZero();
     duration_ = 0.0;
   }
   /// Add the nodal shares of this DE step's contacts times its step dt [s].
   void add(const FacetSet& facets, std::span<const FacetContactRecord> contacts, double dt) {
     add_nodal_shares(facets, contacts, dt, impulse_);
-    add_nodal_share_magnitudes(facets, contacts, dt, gross_);
     duration_ += dt;
   }
   /// Averaged nodal force J / Σ dt [N] into `out` (resized); zero before any step.
@@ -91,20 +76,11 @@ class InterfaceImpulse {
     else
       out = Eigen::VectorXd::Zero(impulse_.size());
   }
-  /// Averaged magnitudes Σ dt |F_i| / Σ dt per component [N] into `out` (resized): the gross
-  /// interface load for the FE residual ratio; zero before any step.
-  void average_magnitude(Eigen::VectorXd& out) const {
-    if (duration_ > 0.0)
-      out = gross_ / duration_;
-    else
-      out = Eigen::VectorXd::Zero(gross_.size());
-  }
   [[nodiscard]] const Eigen::VectorXd& impulse() const { return impulse_; }  ///< [N s]
   [[nodiscard]] double duration() const { return duration_; }                ///< Σ dt [s]
 
  private:
   Eigen::VectorXd impulse_;
-  Eigen::VectorXd gross_;  ///< Σ dt |F_i| per component [N s]
   double duration_ = 0.0;
 };
 

@@ -30,14 +30,9 @@
 /// an external force array the coupling fills before each step. Reactions R = K x − P at
 /// constrained dofs are the forces the supports apply to the structure [N].
 ///
-/// Convergence: residual ratio ‖P − K x‖_free / max(‖K x‖, ‖P‖, ‖G‖) (2-norms, free dofs in the
+/// Convergence: residual ratio ‖P − K x‖_free / max(‖K x‖, ‖P‖) (2-norms, free dofs in the
 /// numerator, all dofs in the denominator so that a displacement-driven problem is measured
-/// against its reactions). G is the gross load: per dof |p| + g, with g the magnitude of the
-/// external forces before they cancel (external_force_magnitudes(); the coupling gives
-/// Σ_contacts |N_i F| per dof, so a grid pressed by sand from both faces, whose net load P is
-/// the small difference of large contact forces, is measured against the forces acting on it,
-/// as the DE unbalanced-force ratio is against the mean contact force). Without g (zero, the
-/// default) the ratio is the classical one. Instability (non-finite state, or an RMS nodal displacement above
+/// against its reactions). Instability (non-finite state, or an RMS nodal displacement above
 /// max_displacement_ratio × the mesh's bounding-box diagonal) throws fedem::InstabilityError
 /// naming the step, its bound and their ratio; the state is never carried on with NaNs.
 ///
@@ -139,10 +134,6 @@ class RelaxationSolver {
   /// External nodal forces [N] (3 per node, node-major), added to P; the coupling fills them
   /// before each step. They are kept until changed.
   Eigen::VectorXd& external_forces() { return external_; }
-  /// Magnitudes g ≥ |external force| per dof [N] of the external forces before they add up (the
-  /// coupling: Σ over the contacts of |N_i F| per component); only the residual ratio's
-  /// denominator reads them (see Convergence above). Zero by default; kept until changed.
-  Eigen::VectorXd& external_force_magnitudes() { return external_gross_; }
 
   /// Add a spring stiffness [N/m] at a node to the step bound (and to the fictitious masses);
   /// it adds no force. The coupling adds interface-contact normal stiffness here.
@@ -218,7 +209,7 @@ class RelaxationSolver {
   Eigen::VectorXd node_stiffness_;  ///< k_i per dof [N/m]
   Eigen::VectorXd mass_, inv_mass_;
   Eigen::VectorXd free_;  ///< 1 at free dofs, 0 at constrained ones
-  Eigen::VectorXd u_, v_, internal_, loads_, external_, external_gross_, reactions_;
+  Eigen::VectorXd u_, v_, internal_, loads_, external_, reactions_;
   Eigen::VectorXd previous_internal_;  ///< K x^{n−1} (adaptive damping)
   Eigen::VectorXd base_;               ///< constrained dofs: displacement when constrained
   std::vector<ConstraintGroup> groups_;

@@ -152,30 +152,6 @@ TEST(RelaxationSolver, ExternalForcesAreLoads) {
   EXPECT_EQ(a.displacements(), b.displacements());
 }
 
-TEST(RelaxationSolver, ResidualRatioMeasuresAgainstTheGrossLoad) {
-  // From rest (x = 0, K x = 0) the first step's residual is the load itself, so the classical
-  // ratio ‖P‖_free / ‖P‖ is 1 whatever the load. A node pressed from two sides by forces that
-  // nearly cancel (net 1 N of 1000 N against 999 N) has gross load 1999 N: with the magnitudes
-  // given, the ratio is ‖P_free‖ / ‖G‖ = 1 / 1999. Magnitudes change nothing else.
-  RelaxationSolver plain(plate(), kSteel), gross(plate(), kSteel);
-  plain.constrain("x_min");
-  gross.constrain("x_min");
-  const Index n = plain.mesh().node_sets.at("x_max").front();
-  plain.external_forces().segment<3>(3 * n) = Vec3(0, 0, 1.0);
-  gross.external_forces().segment<3>(3 * n) = Vec3(0, 0, 1.0);
-  gross.external_force_magnitudes().segment<3>(3 * n) = Vec3(0, 0, 1999.0);
-  plain.step();
-  gross.step();
-  EXPECT_NEAR(plain.residual_ratio(), 1.0, 1e-15);
-  EXPECT_NEAR(gross.residual_ratio(), 1.0 / 1999.0, 1e-15);
-  for (int k = 0; k < 20; ++k) {
-    plain.step();
-    gross.step();
-  }
-  EXPECT_EQ(plain.displacements(), gross.displacements());
-  EXPECT_LT(gross.residual_ratio(), plain.residual_ratio());
-}
-
 TEST(RelaxationSolver, DisplacementProfileSelectsAndSortsTheLine) {
   RelaxationSolver solver(plate(), kSteel);
   solver.constrain("x_min");
