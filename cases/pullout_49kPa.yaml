@@ -112,10 +112,14 @@ stages:
     walls:
       - {wall: z_min, control: servo, stress: 49e3}
       - {wall: z_max, control: servo, stress: 49e3}
-    # Limit 100,000 steps (it converges in 11,000-16,000 with seed 49). Seen with n = 1 (and 2) on
-    # the CI variant with seed 14: the DE balanced to 1e-4 while the FE residual stayed at
-    # 1.2-1.9e-2 for 300,000 steps, the grid carrying only 250 N/m (n = 10: converged after 84,000
-    # steps). The pulls then converge normally; such a stage is reported as not converged.
+    # Limit 100,000 steps. With η_r = 0.05 (session 6) this case's consolidation reaches it: the DE
+    # balanced to 2.7e-5 and the servos to 2e-4, while the FE residual stayed at 1.0-1.5e-2 (0.0115
+    # at the limit), the noise floor of the light relaxation nodes under contact forces that
+    # change every DE step. With η_r = 0.1 it converged in 16,000 steps; the CI variant with seed
+    # 14 showed the same floor (1.2-1.9e-2 over 300,000 steps; n = 10 converged after 84,000). The
+    # stage is reported as not converged and the pulls then converge normally. Measuring the
+    # residual against the gross contact load was tried and changes nothing here (a node of the
+    # one-layer grid carries contacts of one face only); a time-averaged residual is the fix to try.
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000

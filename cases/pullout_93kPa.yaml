@@ -94,10 +94,10 @@ stages:
     walls:
       - {wall: z_min, control: servo, stress: 93e3}
       - {wall: z_max, control: servo, stress: 93e3}
-    # Limit 100,000 steps (it converges in 11,000-16,000 with seed 49). Seen with n = 1 (and 2) on
-    # the CI variant with seed 14: the DE balanced to 1e-4 while the FE residual stayed at
-    # 1.2-1.9e-2 for 300,000 steps, the grid carrying only 250 N/m (n = 10: converged after 84,000
-    # steps). The pulls then converge normally; such a stage is reported as not converged.
+    # Limit 100,000 steps (it converges in 15,000 with seed 49). The full 49 kPa case with η_r =
+    # 0.05 and the CI variant with seed 14 reached it: the DE balanced while the FE residual stayed
+    # at the 1-2e-2 noise floor of the light relaxation nodes (cases/pullout_49kPa.yaml). Such a
+    # stage is reported as not converged; the pulls then converge normally.
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
