@@ -9,7 +9,7 @@
 # per longitudinal member), and the servo walls hold σ_v at 45 mm from the grid as the air bags
 # hold it at 0.31 m; what the shorter height changes is the vertical stress gradient from the
 # sand's own weight (1.2 kPa over 45 mm against 49 kPa applied) and the room for dilation.
-# Measured effect of the height (session 5, cases/ci/pullout_49kPa.yaml with 30, 45 and 60 mm
+# Measured effect of the height (session 5, η_r = 0.1, cases/ci/pullout_49kPa.yaml with 30, 45 and 60 mm
 # above and below the grid, seeds 49, 11 and 12 each; stage-end force per width at 2.5 / 5 mm):
 #   30 mm: 4942-7746 / 8551-10967 N/m, mean 6155 / 9939
 #   45 mm: 4809-5588 / 8307-8981 N/m, mean 5253 / 8598
@@ -26,9 +26,12 @@
 #                                      --set sample.generate.radius_spread=0.5e-3
 # (8× the spheres and half the step: about 16× the run time; measured on the CI variant: 205 s
 # of CPU against 13 s, so about 2.8 h of CPU for this case; not run end to end).
-# Run time measured (session 5, 2 threads): 307 s wall, 610 s CPU on the quiet machine (10 min
-# 6 s wall, 627 s CPU at load 2-4 before the faster DE kernels, identical results); 4491 spheres, 174,180 packing steps and 269,000 stage steps, all 11 stages
-# converged (the six from 12.5 mm on by the steady clamp force).
+# Run time measured (session 6, η_r = 0.05, `bash scripts/run_main.sh`, 2 threads, nothing else
+# running): 286 s wall, 566 s CPU (457 s CPU on one thread, the same forces); 4491 spheres,
+# 174,180 packing steps and 289,000 stage steps. The consolidation ended at its 100,000-step
+# limit on the FE residual's noise floor (below); the ten pulls converged. Stage-end force per
+# width 10.3, 15.4, 20.6, 26.6, 28.0, 32.6, 33.8, 31.7, 30.0, 25.9 kN/m at 2.5 … 25 mm.
+# Session 5 (η_r = 0.1): 307 s wall, 610 s CPU, all 11 stages converged, peak 33.9 kN/m.
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout

@@ -17,9 +17,12 @@
 #   fedem-run cases/pullout_93kPa.yaml --set sample.generate.mean_radius=2.55e-3 \
 #                                      --set sample.generate.radius_spread=0.5e-3
 # (8× the spheres and half the step: about 16× the run time).
-# Run time measured (session 5, 1 thread, load 4-7 with other runs): 574 s CPU (25 min 52 s wall
-# at that load); 4491 spheres, 174,180 packing steps and 251,000 stage steps, all 11 stages
-# converged, every pull by the steady clamp force (the residual stays above 1e-3 at 93 kPa).
+# Run time measured (session 6, this file with η_r = 0.05, `fedem-run cases/pullout_93kPa.yaml
+# --threads 1`, load 4-8 with other runs): 395 s CPU (23 min 12 s wall at that load); 4491
+# spheres, 174,180 packing steps and 233,000 stage steps, all 11 stages converged, all pulls but
+# the one to 15 mm by the steady clamp force. Stage-end force per width 12.0, 18.6, 25.0, 30.8,
+# 34.1, 40.4, 50.0, 55.3, 54.1, 53.1 kN/m at 2.5 … 25 mm (peak 55.3 at 20 mm; the 49 kPa case:
+# 33.8 at 17.5 mm). Session 5 with η_r = 0.1: 574 s CPU, 12.7 … 60.5, 56.7 kN/m.
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout
