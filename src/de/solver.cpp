@@ -73,6 +73,45 @@ inline fedem::Index fused_boundary(const fedem::Index* first, const fedem::Index
   return b;
 }
 
+/// Where the largest overlap is (the cold path of the overlap check): the pair or wall contact
+/// of largest overlap / smaller radius at the positions after the step, described with its
+/// particle indices, centre [m] and, for a wall, its name and whether the sphere is at the rim
+/// of a finite wall, so that a user can tell a geometric trap from a stiffness problem.
+std::string largest_overlap_site(const ParticleSet& p, const std::vector<Wall>& walls, const ContactList& pairs,
+                                 const ContactList& wall_pairs) {
+  double worst = -1.0;
+  std::ostringstream where;
+  for (Index c = 0; c < pairs.size(); ++c) {
+    const auto i = static_cast<std::size_t>(pairs.a[static_cast<std::size_t>(c)]);
+    const auto j = static_cast<std::size_t>(pairs.b[static_cast<std::size_t>(c)]);
+    const double ratio =
+        (p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm()) / std::min(p.radius[i], p.radius[j]);
+    if (ratio > worst) {
+      worst = ratio;
+      where.str("");
+      where << "between particles " << i << " at (" << p.position[i].transpose() << ") m and " << j;
+    }
+  }
+  for (Index c = 0; c < wall_pairs.size(); ++c) {
+    const auto i = static_cast<std::size_t>(wall_pairs.a[static_cast<std::size_t>(c)]);
+    const Wall& w = walls[static_cast<std::size_t>(wall_pairs.b[static_cast<std::size_t>(c)])];
+    const Vec3& x = p.position[i];
+    const bool rim = w.finite() && !w.covers(x);
+    const double d = w.finite() ? w.from_nearest_point(x).norm() : w.distance(x);
+    const double ratio = (p.radius[i] - d) / p.radius[i];
+    if (ratio > worst) {
+      worst = ratio;
+      where.str("");
+      where << "between particle " << i << " at (" << x.transpose() << ") m and " << (rim ? "the rim of " : "")
+            << "wall '" << w.name << "'";
+    }
+  }
+  if (worst < 0.0) return "";
+  std::ostringstream s;
+  s << "; the deepest contact after the step is " << where.str();
+  return s.str();
+}
+
 }  // namespace
 
 Solver::Solver(SolverSettings settings) : settings_(std::move(settings)) {
@@ -385,7 +424,7 @@ void Solver::finish_step(const StepChecks& checks) {
   if (stats_.max_overlap_ratio > settings_.max_overlap_ratio) {
     std::ostringstream s;
     s << "a contact overlap reached " << 100.0 * stats_.max_overlap_ratio << " % of the smaller radius (limit "
-      << 100.0 * settings_.max_overlap_ratio << " %)";
+      << 100.0 * settings_.max_overlap_ratio << " %)" << largest_overlap_site(particles_, walls_, pairs_, wall_pairs_);
     fail(s.str());
   }
   if (checks.max_step_ratio > settings_.max_step_travel_ratio) {
@@ -519,7 +558,8 @@ void Solver::fail(const std::string& symptom) const {
       << dt_ / dt_report_.bound << "); lower time_step or use the automatic step";
   else
     s << "a time step too large for the contact stiffness (dt = " << dt_ << " s, bound " << dt_report_.bound
-      << " s) or a contact stiffness (E) too low for the applied load";
+      << " s) or a contact stiffness (E) too low for the applied load; with the step well inside its bound, "
+         "also a sphere trapped by the geometry (a moving wall or a wall's rim pressing it into locked neighbours)";
   throw InstabilityError(s.str());
 }
 
