@@ -8,20 +8,13 @@
 
 #include "fedem/core/error.hpp"
 #include "fedem/core/parallel.hpp"
+#include "fedem/de/paper_materials.hpp"
 #include "fedem/de/solver.hpp"
 
 using fedem::Vec3;
 using namespace fedem::de;
 
 namespace {
-
-Material sand() {
-  Material m;
-  m.name = "sand";
-  m.density = 2640.0;
-  m.young_modulus = 1e8;
-  return m;
-}
 
 std::string first_step_failure(Solver& s) {
   s.initialize();
@@ -39,7 +32,7 @@ TEST(OverlapSite, PairOfParticles) {
   fedem::set_thread_count(1);
   Solver s;
   s.settings().gravity = Vec3::Zero();
-  const int mat = s.materials().add(sand());
+  const int mat = s.materials().add(pullout_sand());
   s.particles().add(Vec3(0.0, 0.0, 0.0), 0.005, mat, s.materials());
   s.particles().add(Vec3(0.003, 0.0, 0.0), 0.005, mat, s.materials());  // overlap 7 mm: 140 %
   const std::string message = first_step_failure(s);
@@ -53,7 +46,7 @@ TEST(OverlapSite, RimOfAFiniteWall) {
   fedem::set_thread_count(1);
   Solver s;
   s.settings().gravity = Vec3::Zero();
-  const int mat = s.materials().add(sand());
+  const int mat = s.materials().add(pullout_sand());
   Wall blade;  // the plate z = 0, x in [-10, 10] mm, facing +z
   blade.name = "blade";
   blade.material = mat;
