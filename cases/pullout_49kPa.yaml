@@ -111,18 +111,25 @@ coupling:
   # (n = 5: the same): the heavy grid settles into another equilibrium, and takes 2.3× as long.
   n_substeps: 1
 stages:
-  - name: consolidate           # air bags: σ_v on top and bottom, grid free
+  - name: consolidate           # air bags: σ_v on top and bottom; the clamp holds the
+                                # grid's front end (a case that pulls constrains it from the start)
     walls:
       - {wall: z_min, control: servo, stress: 49e3}
       - {wall: z_max, control: servo, stress: 49e3}
     # Limit 100,000 steps. With η_r = 0.05 (session 6) this case's consolidation reaches it: the DE
     # balanced to 2.7e-5 and the servos to 2e-4, while the FE residual stayed at 1.0-1.5e-2 (0.0115
-    # at the limit), the noise floor of the light relaxation nodes under contact forces that
-    # change every DE step. With η_r = 0.1 it converged in 16,000 steps; the CI variant with seed
-    # 14 showed the same floor (1.2-1.9e-2 over 300,000 steps; n = 10 converged after 84,000). The
-    # stage is reported as not converged and the pulls then converge normally. Measuring the
-    # residual against the gross contact load was tried and changes nothing here (a node of the
-    # one-layer grid carries contacts of one face only); a time-averaged residual is the fix to try.
+    # at the limit). With η_r = 0.1 it converged in 16,000 steps; the CI variant with seed 14
+    # showed the same floor (1.2-1.9e-2 over 300,000 steps; n = 10 converged after 84,000). The
+    # stage is reported as not converged and the pulls then converge normally. Tried, no effect:
+    # (1) the residual against the gross contact load (a node of the one-layer grid carries
+    # contacts of one face only); (2) session 7: the residual averaged over each 1000-step check
+    # window, which ended at the same 0.0115 - the floor is not step-to-step contact jitter but a
+    # persistent residual that decays very slowly (1.25e-2 to 1.05e-2 over 90,000 steps), the
+    # pattern of an over-damped relaxation (a guess: c was not recorded). A fixed c = 200 1/s
+    # (--set fe.damping=fixed --set fe.damping_coefficient=200, restarted from the consolidated
+    # sand) passed the window check after 10,000 steps, but the instantaneous residual was then
+    # 1.7e-2 (an oscillation averaged away), so neither was adopted. Without the clamp (a case
+    # with no pull stage leaves the grid free) the same sand converged in 29,000 steps.
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000

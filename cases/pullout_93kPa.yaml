@@ -93,7 +93,8 @@ fe:
 coupling:
   n_substeps: 1                 # the paper's rule for this grid; measured reasons: cases/pullout_49kPa.yaml
 stages:
-  - name: consolidate           # air bags: σ_v on top and bottom, grid free
+  - name: consolidate           # air bags: σ_v on top and bottom; the clamp holds the
+                                # grid's front end (a case that pulls constrains it from the start)
     walls:
       - {wall: z_min, control: servo, stress: 93e3}
       - {wall: z_max, control: servo, stress: 93e3}

@@ -49,7 +49,8 @@ fe:
 coupling:
   n_substeps: 1                 # as the full case (reasons there)
 stages:
-  - name: consolidate           # air bags: σ_v on top and bottom, grid free
+  - name: consolidate           # air bags: σ_v on top and bottom; the clamp holds the
+                                # grid's front end (a case that pulls constrains it from the start)
     walls:
       - {wall: z_min, control: servo, stress: 49e3}
       - {wall: z_max, control: servo, stress: 49e3}
