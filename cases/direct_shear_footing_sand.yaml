@@ -10,7 +10,17 @@
 #
 # The split box uses finite walls (walls[].axis, half_u): each side wall covers only its half's
 # height, z in [0, 0.10] m (lower) or [0.10, 0.40] m (upper); the shear plane is z = 0.10 m, the
-# middle of the ~0.2 m deep bed.
+# middle of the ~0.2 m deep bed. The frames have a thickness t = 30 mm at the shear plane, as a
+# laboratory box does: two horizontal plates at z = 0.10 m, the lower frame's leading top face
+# (lower_lip, fixed, x in [0.30, 0.33] m) and the upper frame's trailing bottom face (upper_lid,
+# x in [-0.03, 0] m, moving with the upper walls). Without them the upper box's leading end opens
+# over nothing as it moves: sand ran out under the 50 kPa there, fell behind the lower frame's
+# zero-thickness wall and touched the sand inside through it (session 6: the run stopped on a
+# 99.7 % overlap at 18.7 mm; at the CI variant's 10 mm end 8 spheres had fallen below the shear
+# plane outside the lower box and 2 had left past the upper box's leading wall; with the plates
+# none). Where a plate meets a side wall at the shear plane both edges lie on the same line, so a
+# sphere touching that line feels both rims: that corner is twice as stiff (the overlap check,
+# 50 % of a radius, never tripped).
 #
 # Full case: a 300 × 300 mm box (about 30 mean diameters), 8 layers (~200 mm), 20 mm of shear
 # (6.7 % of L), ~17,000 spheres. The CI variant is cases/ci/direct_shear_footing_sand.yaml (the
@@ -30,20 +40,18 @@
 #   shear speed 0.04 m/s   inertial number I ≈ 5e-4 for a ~10 d shear band (quasi-static, < 1e-3).
 #   top wall max_speed     0.5 m/s so it closes the ~0.2 m above the deposited bed in 0.4 s.
 #
-# Run time measured (session 6, `fedem-run cases/direct_shear_footing_sand.yaml --threads 1`,
-# OMP_WAIT_POLICY=passive, 2-core machine at load 2-7 with other runs and builds): the run STOPPED
-# on a DE instability at 18.7 of its 20 mm of shear, after 915 s CPU (38 min wall): deposition
-# 333,533 DE steps (porosity 0.460), consolidation 42,800 steps, then 95,960 steps of shear before
-# "a contact overlap reached 99.7 % of the smaller radius (limit 50 %)" at t = 0.857 s (Δt
-# 8.8e-6 s, well under its bound 2.9e-5 s, so not the step). Likely cause, not yet confirmed: the
-# zero-gap split box. The upper walls' lower rims are knife edges at the shear plane; a sphere of
-# the lower half whose top stands above z = 0.10 m is met by the moving trailing rim, pushed down
-# into the locked sand below, and cannot get out of the way. A laboratory box has a gap and
-# walls of some thickness. The CI variant (half the size) has not met it. The series up to the
-# stop is in the output (nothing written is lost).
-# Measured result up to the stop: mobilised friction angle 16.6° at 2 mm, 26.1° at 5 mm, 31.7° at
-# 10 mm, 31.9° at 15 mm, 32.5° at 18 mm, largest 32.9° at 16.9 mm, still rising, with no peak
-# and softening. The paper's target is 41°; the CI variant gives 37.5°. A known miss, as in the CI case.
+# Run time measured (session 7, `fedem-run cases/direct_shear_footing_sand.yaml --threads 1`,
+# OMP_WAIT_POLICY=passive, 2-core machine at load 3.5-5.5 with other runs and a helper's builds):
+# 1069 s CPU, 38 min 30 s wall, 52 MB; 17,817 spheres deposited in 333,533 DE steps (porosity
+# 0.460), consolidation 42,700 steps, shear 56,788 steps (0.5 s at Δt 8.8e-6 s). All stages
+# converged. Session 6 (before the frame plates) stopped on a DE instability at 18.7 mm, 915 s
+# CPU: "a contact overlap reached 99.7 % of the smaller radius" with Δt well under its bound.
+# Measured result: mobilised friction angle 16.9° at 2 mm, 26.0° at 5 mm, 31.3° at 10 mm, 32.7° at
+# 15 mm, 32.2° at 20 mm; peak 33.2° at 13.7 mm, then a slight softening (session 6 up to its stop:
+# 16.6°, 26.1°, 31.7° at 2, 5, 10 mm). The paper's target is 41°: MISSED by 7.8°, more than the CI
+# variant (37.7°, half the box; why the smaller box gives the larger angle is not resolved). Not tuned: the free parameters
+# (η_r, the deposit's density: porosity 0.46 here, a loose bed, against the laboratory sand's
+# 0.34 at D_r 70 %) are shared with the footing cases and would have to be calibrated with them.
 run:
   local_damping: 0.2             # Table 2
 materials:
@@ -79,9 +87,13 @@ walls:
   - {name: upper_x_max, point: [0.30, 0.15, 0.25], normal: [-1, 0, 0], axis: [0, 0, 1], half_u: 0.15}
   - {name: upper_y_min, point: [0.15, 0, 0.25], normal: [0, 1, 0], axis: [0, 0, 1], half_u: 0.15}
   - {name: upper_y_max, point: [0.15, 0.30, 0.25], normal: [0, -1, 0], axis: [0, 0, 1], half_u: 0.15}
+  # The frames' thickness t = 0.03 m at the shear plane (see the header): the lower frame's leading
+  # top face, fixed, and the upper frame's trailing bottom face, moving with the upper walls.
+  - {name: lower_lip, point: [0.315, 0.15, 0.1], normal: [0, 0, 1], axis: [1, 0, 0], half_u: 0.015, half_v: 0.15}
+  - {name: upper_lid, point: [-0.015, 0.15, 0.1], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.015, half_v: 0.15}
   - {name: top, point: [0.15, 0.15, 0.40], normal: [0, 0, -1], area: 0.09, max_speed: 0.5}
 direct_shear:
-  upper_walls: [upper_x_min, upper_x_max, upper_y_min, upper_y_max]
+  upper_walls: [upper_x_min, upper_x_max, upper_y_min, upper_y_max, upper_lid]
   normal_wall: top
   direction: [1, 0, 0]
   area: 0.09
@@ -99,6 +111,7 @@ stages:
       - {wall: upper_x_max, control: velocity, velocity: [0.04, 0, 0]}
       - {wall: upper_y_min, control: velocity, velocity: [0.04, 0, 0]}
       - {wall: upper_y_max, control: velocity, velocity: [0.04, 0, 0]}
+      - {wall: upper_lid, control: velocity, velocity: [0.04, 0, 0]}
     duration: 0.5                # displacement controlled: ends when the travel is applied
     limits: {max_steps: 10000000}
 outputs:

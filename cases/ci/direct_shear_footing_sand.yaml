@@ -14,7 +14,10 @@
 #
 # The split box uses finite walls (walls[].axis, half_u): each side wall covers only its half's
 # height, z in [0, 0.05] m (lower) or [0.05, 0.20] m (upper); the shear plane is z = 0.05 m, the
-# middle of the ~0.1 m deep bed.
+# middle of the ~0.1 m deep bed. The frames are 20 mm thick at the shear plane: the lower frame's
+# leading top face (lower_lip, fixed) and the upper frame's trailing bottom face (upper_lid,
+# moving with the upper walls), so that no sand runs out where the upper box overhangs the lower
+# one (the full case says what happened without them).
 #
 # CI variant: a 150 × 150 mm box (about 15 mean diameters), 4 layers (~100 mm), 10 mm of shear
 # (6.7 % of L). The full case is cases/direct_shear_footing_sand.yaml.
@@ -69,9 +72,13 @@ walls:
   - {name: upper_x_max, point: [0.15, 0.075, 0.125], normal: [-1, 0, 0], axis: [0, 0, 1], half_u: 0.075}
   - {name: upper_y_min, point: [0.075, 0, 0.125], normal: [0, 1, 0], axis: [0, 0, 1], half_u: 0.075}
   - {name: upper_y_max, point: [0.075, 0.15, 0.125], normal: [0, -1, 0], axis: [0, 0, 1], half_u: 0.075}
+  # The frames' thickness t = 0.02 m at the shear plane (see the header): the lower frame's leading
+  # top face, fixed, and the upper frame's trailing bottom face, moving with the upper walls.
+  - {name: lower_lip, point: [0.16, 0.075, 0.05], normal: [0, 0, 1], axis: [1, 0, 0], half_u: 0.01, half_v: 0.075}
+  - {name: upper_lid, point: [-0.01, 0.075, 0.05], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.01, half_v: 0.075}
   - {name: top, point: [0.075, 0.075, 0.20], normal: [0, 0, -1], area: 0.0225, max_speed: 0.5}
 direct_shear:
-  upper_walls: [upper_x_min, upper_x_max, upper_y_min, upper_y_max]
+  upper_walls: [upper_x_min, upper_x_max, upper_y_min, upper_y_max, upper_lid]
   normal_wall: top
   direction: [1, 0, 0]
   area: 0.0225
@@ -89,6 +96,7 @@ stages:
       - {wall: upper_x_max, control: velocity, velocity: [0.02, 0, 0]}
       - {wall: upper_y_min, control: velocity, velocity: [0.02, 0, 0]}
       - {wall: upper_y_max, control: velocity, velocity: [0.02, 0, 0]}
+      - {wall: upper_lid, control: velocity, velocity: [0.02, 0, 0]}
     duration: 0.5                # displacement controlled: ends when the travel is applied
     limits: {max_steps: 10000000}
 outputs:
@@ -122,6 +130,12 @@ references:
 #   at D_r 70 % and 17.14 kN/m³ has porosity 0.34, below what near-uniform spheres reach).
 #   Target 41°: MISSED by 3.5°; reported, not tuned (paper_statements_test.cpp registers the 41°
 #   ± 2° check as a known miss, WILL_FAIL).
+#   Session 7, with the frame plates (lower_lip, upper_lid): 50.7 s wall / 39.2 s CPU at load
+#   2-3 before them, the same 2238 spheres, consolidation 21,700 steps, shear 52,828 steps; peak
+#   37.7° at 8.3 mm, 36.3° at 10 mm (without the plates, same build: 37.5° at 9.5 mm, 37.2° at
+#   10 mm); against the reference made without them rms_rel 0.012. No sphere left the box (without
+#   the plates 8 had fallen below the shear plane outside the lower box). The reference was remade
+#   with the plates.
 #   Seed 2 (same case, --set sample.generate.seed=2; load ~10-12): 2225 spheres, porosity 0.468,
 #   peak 34.8° at 9.7 mm, 73.1 s CPU.
 #   Rolling-limit sweep (η_r is not in the paper; --set materials.particle.rolling_limit=..., seed 1,

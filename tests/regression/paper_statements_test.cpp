@@ -170,7 +170,8 @@ TEST(TriaxialStatements, PeakFrictionAngleMatchesThePapersCalibration) {
 // shear (cases/ci/direct_shear_footing_sand.yaml: a 150 mm box of 2238 deposited spheres at
 // 20× D50, σ_n = 50 kPa, η_r = 0.1) must reproduce it within 2° (twice the accuracy asked of the
 // triaxial calibration above, for a cell half its size). KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the measured
-// peak is 37.5° (34.8° with seed 2; figures and the rolling-limit sweep in the case file); the
+// peak is 37.7° (37.5° before the frame plates of session 7, 34.8° with seed 2; the full
+// 300 mm box gives 33.2°; figures and the rolling-limit sweep in the case files); the
 // parameters were not tuned to pass. Once the statement holds, CTest reports this test as
 // failed: drop WILL_FAIL.
 TEST(DirectShearStatements, PeakFrictionAngleMatchesThePapersCalibration) {
