@@ -507,14 +507,22 @@ constexpr Index kPairBlock = 256;
 /// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened for touching
 /// (branch-free), the ones that stopped touching cleared, the touching ones run through the
 /// law W at a time. Returns how many touch; they are active[0..m), in contact order.
+/// With `sums` (the fused step's running sums, force and moment), each contact's B sums and
+/// history are prefetched as it is screened: they are read a block later (a cache hint only).
 template <Rolling R, int W>
 [[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
-                                               Index* active) {
+                                               Index* active, const Vec3* sum_force = nullptr,
+                                               const Vec3* sum_torque = nullptr) {
   Index ended[kPairBlock];
   Index m = 0, e = 0;
   for (Index c = b0; c < b1; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const auto i = static_cast<std::size_t>(s.a[k]), j = static_cast<std::size_t>(s.b[k]);
+    if (sum_force != nullptr) {
+      __builtin_prefetch(sum_force + j, 1);
+      __builtin_prefetch(sum_torque + j, 1);
+      __builtin_prefetch(s.history + k, 1);
+    }
     const double reach = s.radius[i] + s.radius[j];
     const int touch = !((s.position[i] - s.position[j]).squaredNorm() >= reach * reach);
     active[m] = c;
@@ -666,7 +674,7 @@ template <Rolling R, bool Finite, int W>
   for (Index b0 = first[lo];; b0 += kPairBlock) {
     const Index b1 = std::min(b0 + kPairBlock, first[hi]);
     if (b0 < b1) {
-      const Index m = pair_block<R, W>(s.pair, b0, b1, s.dt, t.max_ratio, active);
+      const Index m = pair_block<R, W>(s.pair, b0, b1, s.dt, t.max_ratio, active, s.sum_force, s.sum_torque);
       t.pair_touching += m;
       sum_pairs(s, active, m, own_from, hi);
     }
