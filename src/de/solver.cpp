@@ -290,8 +290,7 @@ StepArrays Solver::step_arrays() {
   s.integrate = {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.force.data(), p.torque.data(),
                  p.mass.data(), p.inertia.data(), p.radius.data(), p.flags.data(), position_at_build_.data(),
                  settings_.gravity, dt_, settings_.local_damping};
-  s.sum_force = pair_sum_force_.data();
-  s.sum_torque = pair_sum_torque_.data();
+  s.sums = pair_sums_.data();
   s.dt = dt_;
   return s;
 }
@@ -461,10 +460,7 @@ void Solver::fused_step() {
   // same order as the separate passes, so the same results for any thread count.
   if (materials_.revision() != params_revision_) update_contact_parameters();
   const Index n = particles_.size();
-  if (pair_sum_force_.size() != static_cast<std::size_t>(n)) {
-    pair_sum_force_.assign(static_cast<std::size_t>(n), Vec3::Zero());
-    pair_sum_torque_.assign(static_cast<std::size_t>(n), Vec3::Zero());
-  }
+  if (pair_sums_.size() != static_cast<std::size_t>(n)) pair_sums_.assign(static_cast<std::size_t>(n), PairSum{});
   const Index* const first = adjacency_.first.data();
   const Index* const reach = adjacency_.b_reach.data();
   const StepArrays s = step_arrays();

@@ -15,6 +15,7 @@
 #include "fedem/de/contact_law.hpp"
 #include "fedem/de/contact_law_lanes.hpp"
 #include "fedem/de/particles.hpp"
+#include "fedem/de/solver.hpp"
 #include "fedem/de/wall.hpp"
 
 // x86-64 with GCC or Clang: the pair kernel also has an AVX2 form, picked at run time.
@@ -507,20 +508,18 @@ constexpr Index kPairBlock = 256;
 /// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened for touching
 /// (branch-free), the ones that stopped touching cleared, the touching ones run through the
 /// law W at a time. Returns how many touch; they are active[0..m), in contact order.
-/// With `sums` (the fused step's running sums, force and moment), each contact's B sums and
-/// history are prefetched as it is screened: they are read a block later (a cache hint only).
+/// With `sums` (the fused step's running sums), each contact's B sum and history are
+/// prefetched as it is screened: they are read a block later (a cache hint only).
 template <Rolling R, int W>
 [[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
-                                               Index* active, const Vec3* sum_force = nullptr,
-                                               const Vec3* sum_torque = nullptr) {
+                                               Index* active, const PairSum* sums = nullptr) {
   Index ended[kPairBlock];
   Index m = 0, e = 0;
   for (Index c = b0; c < b1; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const auto i = static_cast<std::size_t>(s.a[k]), j = static_cast<std::size_t>(s.b[k]);
-    if (sum_force != nullptr) {
-      __builtin_prefetch(sum_force + j, 1);
-      __builtin_prefetch(sum_torque + j, 1);
+    if (sums != nullptr) {
+      __builtin_prefetch(sums + j, 1);
       __builtin_prefetch(s.history + k, 1);
     }
     const double reach = s.radius[i] + s.radius[j];
@@ -560,8 +559,7 @@ struct StepArrays {
   GatherArrays gather;
   IntegrateArrays integrate;
   // The fused step's running sums of each particle's pair contacts (zero between steps).
-  Vec3* sum_force;   // [N]
-  Vec3* sum_torque;  // [N m]
+  PairSum* sums;
   double dt;
 };
 
@@ -637,21 +635,20 @@ template <Rolling R, bool Finite>
     const auto c = static_cast<std::size_t>(active[q]);
     const auto i = static_cast<std::size_t>(p.a[c]), j = static_cast<std::size_t>(p.b[c]);
     if (i >= own_from) {
-      s.sum_force[i] += p.force[c];
-      s.sum_torque[i] += p.torque_a[c];
+      s.sums[i].force += p.force[c];
+      s.sums[i].torque += p.torque_a[c];
     }
     if (j >= own_from && j < hi) {
-      s.sum_force[j] -= p.force[c];
-      s.sum_torque[j] += p.torque_b[c];
+      s.sums[j].force -= p.force[c];
+      s.sums[j].torque += p.torque_b[c];
     }
   }
 }
 
 /// Particle i's resultant from its running sum (which restarts at zero) and its walls.
 [[gnu::always_inline]] inline void finish_sum(const StepArrays& s, std::size_t i) {
-  Vec3 f = s.sum_force[i], t = s.sum_torque[i];
-  s.sum_force[i].setZero();
-  s.sum_torque[i].setZero();
+  Vec3 f = s.sums[i].force, t = s.sums[i].torque;
+  s.sums[i] = PairSum{};
   add_wall_contacts(s.gather, i, f, t);
   s.gather.force[i] = f;
   s.gather.torque[i] = t;
@@ -674,7 +671,7 @@ template <Rolling R, bool Finite, int W>
   for (Index b0 = first[lo];; b0 += kPairBlock) {
     const Index b1 = std::min(b0 + kPairBlock, first[hi]);
     if (b0 < b1) {
-      const Index m = pair_block<R, W>(s.pair, b0, b1, s.dt, t.max_ratio, active, s.sum_force, s.sum_torque);
+      const Index m = pair_block<R, W>(s.pair, b0, b1, s.dt, t.max_ratio, active, s.sums);
       t.pair_touching += m;
       sum_pairs(s, active, m, own_from, hi);
     }

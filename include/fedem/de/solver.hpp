@@ -41,6 +41,11 @@ struct ContactStatistics {
 struct SolverState;  // fedem/de/solver_state.hpp
 namespace detail {
 struct StepArrays;  // src/de/step_kernels.hpp
+/// A particle's running sums of the fused step, force [N] and moment [N m], on one cache line.
+struct alignas(64) PairSum {
+  Vec3 force = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+};
 }
 
 class Solver {
@@ -141,7 +146,7 @@ class Solver {
   std::vector<Vec3> wall_point_at_build_;
   std::vector<Index> build_a_, build_b_;
   // The fused step's running sums of each particle's pair contacts [N], [N m]: zero between steps.
-  std::vector<Vec3> pair_sum_force_, pair_sum_torque_;
+  std::vector<detail::PairSum> pair_sums_;
   // Per-contact law parameters (Eqs. 5, 6, 9, 10), functions of the radii and materials only:
   // made at each list build and whenever the material table changes (its revision moves).
   std::vector<ContactParameters> pair_params_, wall_params_;
