@@ -508,8 +508,10 @@ constexpr Index kPairBlock = 256;
 /// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened for touching
 /// (branch-free), the ones that stopped touching cleared, the touching ones run through the
 /// law W at a time. Returns how many touch; they are active[0..m), in contact order.
-/// With `sums` (the fused step's running sums), each contact's B sum and history are
-/// prefetched as it is screened: they are read a block later (a cache hint only).
+/// With `sums` (the fused step's running sums), what the law and the sums read of each
+/// touching contact a block later is prefetched as the contact is screened: its history and
+/// parameters (first reads, the list is longer than the caches), B's velocity, spin and running
+/// sum (B sits up to a layer of the bed ahead of A). Cache hints only: results are unchanged.
 template <Rolling R, int W>
 [[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
                                                Index* active, const PairSum* sums = nullptr) {
@@ -521,6 +523,9 @@ template <Rolling R, int W>
     if (sums != nullptr) {
       __builtin_prefetch(sums + j, 1);
       __builtin_prefetch(s.history + k, 1);
+      __builtin_prefetch(s.params + k, 0);
+      __builtin_prefetch(s.velocity + j, 0);
+      __builtin_prefetch(s.spin + j, 0);
     }
     const double reach = s.radius[i] + s.radius[j];
     const int touch = !((s.position[i] - s.position[j]).squaredNorm() >= reach * reach);
