@@ -53,7 +53,14 @@
 #   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
 #                          control (§4.1 "stress control mechanism").
 #   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
-#   FE substeps n = 10     with relaxation masses, as the pullout cases.
+#   FE substeps n = 1      one DE step per FE step, with relaxation masses, as the pullout cases:
+#                          the relaxation masses that make Δt_FE = n Δt_DE stable grow as n², so
+#                          n = 10 makes the grid 100 times as heavy as n = 1, and these stages are
+#                          timed holds, in which a heavy grid lags behind the sand. Session 7 on
+#                          cases/ci/footing_N1.yaml and _N2 (seeds 6 and 7, same samples): going
+#                          from n = 10 to n = 1 moved the stage-end settlements by 3-16 % (N = 1)
+#                          and 3-68 % (N = 2; 7.90 → 13.24 mm at 15 kPa with seed 6); n = 1 is
+#                          also the closer to the 20× resolution on N = 1 (docs/regression.md).
 #
 # Run time: not run end to end; estimated about 5.4 hours on one thread of this
 # 2-core machine (unloaded), from the CI variants' measured costs: the DE part as
@@ -119,7 +126,7 @@ fe:
       - {offset: [0, 0, 0]}        # layer0 (upper): 0.33 B below the base
       - {offset: [0, 0, -0.025]}   # layer1 (lower): 0.66 B below the base
 coupling:
-  n_substeps: 10
+  n_substeps: 1                  # see "FE substeps" above
   sample_placement: split
 stages:
   - name: settle                 # the transferred sand and the grids under gravity, footing clear

@@ -57,12 +57,18 @@
 # Reference and tolerance: cases/ci/reference/footing_N1.csv is this case's own run (its header
 # says which), footing_settlement at the stage ends against the stage index (the stage, not the
 # measured pressure, is the x: a stage past failure would not hold its pressure). Tolerance
-# max_rel 0.15. Why: runs are bitwise reproducible with one build (1 and 2 threads give the same
+# max_rel 0.35 (0.15 until session 7, see below). Why: runs are bitwise reproducible with one build (1 and 2 threads give the same
 # bits: measured on the N = 0 case); another compiler or CPU changes round-off and a granular
 # trajectory then drifts to an equivalent but different arrangement, whose scatter is measured by
 # another sample (seed 7 instead of 6, same case): largest stage-end difference 1.6 mm at 30 kPa,
-# 12.7 % of the largest settlement. 0.15 lies above that scatter for the reinforced cases, so only
+# 12.7 % of the largest settlement. 0.15 lay above that scatter for the reinforced cases, so only
 # a change larger than a change of sample fails.
+# Session 7 (n = 1, this build): the scatter was measured again, seed 7 against seed 6, and is
+# larger than the figure above (which came from another build): N = 1 8.13 / 10.60 mm against
+# 9.77 / 13.45 mm at 15 / 30 kPa, N = 2 13.24 / 14.83 against 11.73 / 18.81, largest difference
+# 2.85 and 3.98 mm, 0.27 of the reference's largest settlement in both. With n = 10 it was larger
+# still (N = 1 7.85 / 9.12 against 9.40 / 13.79 mm: 0.51). Tolerance therefore 0.35, 1.3 times the
+# measured scatter (two samples: a thin estimate), as for the pullout cases.
 run:
   local_damping: 0.2             # Table 2
 materials:
@@ -118,7 +124,7 @@ fe:
     layers:
       - {offset: [0, 0, 0]}        # layer0: 0.33 B below the base
 coupling:
-  n_substeps: 10
+  n_substeps: 1                  # as the full case (reasons there; session 7, was 10)
   sample_placement: split
 stages:
   - name: settle                 # the transferred sand and the grid under gravity, footing clear
@@ -141,4 +147,4 @@ outputs:
     - {name: centre_column, point: [0.15, 0.027273, 0.15], direction: [0, 0, -1], size: 0.015, width: 0.05, count: 8}
 references:
   - {name: ci_reference, file: reference/footing_N1.csv, x: stage, y: footing_settlement,
-     tolerance: 0.15, tolerance_measure: max_rel, model_points: stage_ends}
+     tolerance: 0.35, tolerance_measure: max_rel, model_points: stage_ends}
