@@ -130,11 +130,9 @@ std::vector<std::size_t> loading_stage_ends(const OutputFile& f) {
 }
 
 // §4.2, Figs. 12-13: with two grid layers under the footing, the upper one deflects and
-// stretches more than the lower, at every pressure. Not checked, because they do not hold in the
-// CI footing runs (figures in cases/ci/footing_N*.yaml): "N = 2 settles less than N = 1, which
-// settles less than N = 0, at the same pressure" (Fig. 11: the CI runs settle in the reverse
-// order at every pressure) and "the grid deflects and stretches more for N = 1 than for N = 2"
-// (Fig. 13).
+// stretches more than the lower, at every pressure. It holds for the CI sample (seed 6) but not
+// for every sample: with seed 7 the lower grid of N = 2 carried the larger σ_xx at both
+// pressures (1.00 and 2.95 MPa against 0.91 and 1.23; session 7, n = 1).
 TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
   const OutputFile f(run_output("footing_N2"));
   const std::vector<std::size_t> loads = loading_stage_ends(f);
@@ -146,6 +144,55 @@ TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
         << "stage " << k << ": deflection upper " << d_up.value[k] << " m, lower " << d_low.value[k] << " m";
     EXPECT_GT(t_up.value[k], t_low.value[k])
         << "stage " << k << ": σ_xx upper " << t_up.value[k] << " Pa, lower " << t_low.value[k] << " Pa";
+  }
+}
+
+/// The three CI footing runs, checked to load in the same stages to the same pressures.
+struct FootingRuns {
+  OutputFile n0{run_output("footing_N0")}, n1{run_output("footing_N1")}, n2{run_output("footing_N2")};
+  std::vector<std::size_t> loads = loading_stage_ends(n1);
+};
+
+void expect_same_loading(const FootingRuns& r) {
+  ASSERT_GE(r.loads.size(), 2u) << "footing_N1 has fewer than two loading stages";
+  const StageEnds q0 = stage_ends(r.n0, "footing_pressure"), q1 = stage_ends(r.n1, "footing_pressure"),
+                  q2 = stage_ends(r.n2, "footing_pressure");
+  ASSERT_EQ(q0.value.size(), q1.value.size()) << "N = 0 and N = 1 have different stages";
+  ASSERT_EQ(q2.value.size(), q1.value.size()) << "N = 2 and N = 1 have different stages";
+  for (std::size_t k : r.loads) {  // the servo holds each target to its tolerance (2 %)
+    ASSERT_NEAR(q0.value[k], q1.value[k], 0.05 * q1.value[k]) << "stage " << k << ": N = 0 and N = 1 pressures differ";
+    ASSERT_NEAR(q2.value[k], q1.value[k], 0.05 * q1.value[k]) << "stage " << k << ": N = 2 and N = 1 pressures differ";
+  }
+}
+
+// §4.2, Fig. 11: "N = 2 settles less than N = 1, which settles less than N = 0, at the same
+// pressure". KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the CI runs (n = 1, seed 6)
+// settle 4.19 / 12.53 mm (N = 0), 8.13 / 10.60 (N = 1) and 13.24 / 14.83 (N = 2) at 15 / 30 kPa;
+// only N = 1 < N = 0 at 30 kPa holds (cases/ci/footing_N*.yaml give the figures of other
+// samples). Not tuned to pass; drop WILL_FAIL once it holds.
+TEST(FootingSettlementOrder, MoreGridLayersSettleLess) {
+  const FootingRuns r;
+  ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
+  const StageEnds s0 = stage_ends(r.n0, "footing_settlement"), s1 = stage_ends(r.n1, "footing_settlement"),
+                  s2 = stage_ends(r.n2, "footing_settlement");
+  for (std::size_t k : r.loads) {
+    EXPECT_LT(s1.value[k], s0.value[k]) << "stage " << k << ": N = 1 " << s1.value[k] << " m, N = 0 " << s0.value[k] << " m";
+    EXPECT_LT(s2.value[k], s1.value[k]) << "stage " << k << ": N = 2 " << s2.value[k] << " m, N = 1 " << s1.value[k] << " m";
+  }
+}
+
+// §4.2, Fig. 13: the grid of N = 1 deflects and stretches more than the (upper) grid of N = 2.
+// KNOWN MISS, registered WILL_FAIL: in the CI runs the N = 2 upper grid deflects more (11.22 /
+// 12.69 mm against 6.77 / 9.02 mm at 15 / 30 kPa) and is stretched more (1.49 / 2.37 MPa against
+// 1.09 / 2.35). Drop WILL_FAIL once it holds.
+TEST(FootingGridOrder, OneGridDeflectsAndStretchesMoreThanTwo) {
+  const FootingRuns r;
+  ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
+  const StageEnds d1 = stage_ends(r.n1, "layer0_max_deflection"), d2 = stage_ends(r.n2, "layer0_max_deflection");
+  const StageEnds t1 = stage_ends(r.n1, "layer0_max_tension"), t2 = stage_ends(r.n2, "layer0_max_tension");
+  for (std::size_t k : r.loads) {
+    EXPECT_GT(d1.value[k], d2.value[k]) << "stage " << k << ": deflection N = 1 " << d1.value[k] << " m, N = 2 " << d2.value[k] << " m";
+    EXPECT_GT(t1.value[k], t2.value[k]) << "stage " << k << ": σ_xx N = 1 " << t1.value[k] << " Pa, N = 2 " << t2.value[k] << " Pa";
   }
 }
 
