@@ -406,6 +406,7 @@ std::string schema_markdown() {
        "| `axial_strain`, `volumetric_strain`, `sigma1`, `sigma3`, `deviator_stress`, `friction_angle` | -, -, Pa, Pa, Pa, deg | triaxial |\n"
        "| `shear_displacement`, `shear_stress`, `normal_stress`, `shear_friction_angle` | m, Pa, Pa, deg | direct_shear |\n"
        "| `fe_residual` | - | fe |\n"
+       "| `fe_damping` | 1/s | fe (dynamic-relaxation damping c of the last step) |\n"
        "| `clamp_displacement` | m | fe with the clamp node set (along the clamp direction) |\n"
        "| `clamp_force` | N | fe with the clamp node set (reaction along the clamp direction) |\n"
        "| `clamp_strain` | - | fe geogrid with the clamp node set (clamp displacement / fe.geogrid.length) |\n"

@@ -39,6 +39,7 @@ std::vector<SeriesInfo> available_series(const CaseDescription& c) {
   }
   if (c.mesh) {
     s.push_back({"fe_residual", "-", "FE residual ratio"});
+    s.push_back({"fe_damping", "1/s", "FE dynamic-relaxation damping c of the last step (adaptive: 2 ω₀)"});
     bool clamp = false;
     for (const StageSpec& st : c.stages) clamp = clamp || st.clamp.has_value();
     if (clamp) {

@@ -297,6 +297,7 @@ void Scene::build_columns() {
     else if (n == "unbalanced_force") col.quantity = Quantity::kUnbalanced;
     else if (n == "kinetic_energy") col.quantity = Quantity::kKinetic;
     else if (n == "fe_residual") col.quantity = Quantity::kFeResidual;
+    else if (n == "fe_damping") col.quantity = Quantity::kFeDamping;
     else if (n == "clamp_displacement") col.quantity = Quantity::kClampDisplacement;
     else if (n == "clamp_force") col.quantity = Quantity::kClampForce;
     else if (n == "clamp_strain") col.quantity = Quantity::kClampStrain;
@@ -501,6 +502,7 @@ void Scene::measure(int stage, std::vector<double>& row) const {
         break;
       }
       case Quantity::kFeResidual: v = fe_->residual_ratio(); break;
+      case Quantity::kFeDamping: v = fe_->damping_coefficient(); break;
       case Quantity::kClampDisplacement: v = fe_->constraint_offset(clamp_group_).dot(clamp_direction_); break;
       case Quantity::kClampForce: v = clamp_force(); break;
       case Quantity::kClampStrain:

@@ -122,7 +122,7 @@ class Scene {
   [[nodiscard]] const std::vector<std::string>& constrained_sets() const { return constrained_sets_; }
 
  private:
-  enum class Quantity { kTime, kStage, kSteps, kUnbalanced, kKinetic, kWallStress, kWallPosition, kFeResidual,
+  enum class Quantity { kTime, kStage, kSteps, kUnbalanced, kKinetic, kWallStress, kWallPosition, kFeResidual, kFeDamping,
                         kClampDisplacement, kClampForce, kClampStrain, kClampForcePerWidth, kSetForce, kAxialStrain,
                         kVolumetricStrain, kSigma1, kSigma3, kDeviator, kTriaxialFriction, kShearDisplacement,
                         kShearStress, kNormalStress, kShearFriction, kFriction, kBearing, kFacetContacts,

@@ -139,3 +139,38 @@ TEST(SceneBuild, FeClampStageStopsAtItsDisplacementAndBalances) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SceneBuild, FeDampingSeriesRecordsTheRelaxationDamping) {
+  // fe_damping is the c of the step just taken: the set value with fixed damping, and with
+  // adaptive damping a value in [0, 2/Δt] (the cap of the adaptive rule).
+  const std::string series = "outputs: {every_steps: 1, series: [steps, fe_damping]}\n";
+  {
+    std::string text = kFeOnly;
+    const std::string fixed_set = "  fixed: [{set: far_end}]\n";
+    text.insert(text.find(fixed_set) + fixed_set.size(), "  damping: fixed\n  damping_coefficient: 123.5\n");
+    const auto c = fedem::io::load_case_text(text + series, "fixed.yaml");
+    fedem::scene::Scene s(c);
+    MemoryRecorder rec;
+    fedem::scene::StageRunner runner(s, rec);
+    ASSERT_EQ(runner.run(nullptr), fedem::scene::StageRunner::Outcome::kFinished);
+    ASSERT_GE(rec.rows.size(), 10u);
+    for (const auto& row : rec.rows) EXPECT_EQ(row[1], 123.5) << "at step " << row[0];
+  }
+  const auto c = fedem::io::load_case_text(std::string(kFeOnly) + series, "adaptive.yaml");
+  fedem::scene::Scene s(c);
+  MemoryRecorder rec;
+  fedem::scene::StageRunner runner(s, rec);
+  ASSERT_EQ(runner.run(nullptr), fedem::scene::StageRunner::Outcome::kFinished);
+  const double cap = 2.0 / s.fe().time_step();
+  bool moved = false;
+  for (const auto& row : rec.rows) {
+    EXPECT_GE(row[1], 0.0);
+    EXPECT_LE(row[1], cap * (1 + 1e-12));
+    moved = moved || row[1] > 0.0;
+  }
+  EXPECT_TRUE(moved) << "the adaptive damping stayed 0 while the clamp moved";
+}
+
+}  // namespace
