@@ -125,9 +125,13 @@ stages:
     # contacts of one face only); (2) session 7: the residual averaged over each 1000-step check
     # window, which ended at the same 0.0115 - the floor is not step-to-step contact jitter but a
     # persistent residual that decays very slowly (1.25e-2 to 1.05e-2 over 90,000 steps), the
-    # pattern of an over-damped relaxation (a guess: c was not recorded). A fixed c = 200 1/s
+    # pattern of an over-damped relaxation. Series fe_damping (session 7) shows it: the adaptive
+    # c is 3e3-1.3e4 1/s while the residual falls, then from about 6000 steps on 7e4-3.3e5 1/s
+    # (median 1.8e5, half its cap 2/Δt = 3.8e5): our reading: the contact loads make the increment
+    # jitter, so its Rayleigh quotient follows the stiffest modes. A fixed c = 2000 1/s (restarted from the
+    # consolidated sand) fell only from 6.7e-3 to 3.4e-3 over 20,000 steps. A fixed c = 200 1/s
     # (--set fe.damping=fixed --set fe.damping_coefficient=200, restarted from the consolidated
-    # sand) passed the window check after 10,000 steps, but the instantaneous residual was then
+    # sand) passed the window-averaged check of (2) after 10,000 steps, but the instantaneous residual was then
     # 1.7e-2 (an oscillation averaged away), so neither was adopted. Without the clamp (a case
     # with no pull stage leaves the grid free) the same sand converged in 29,000 steps.
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
