@@ -508,11 +508,12 @@ constexpr Index kPairBlock = 256;
 /// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened for touching
 /// (branch-free), the ones that stopped touching cleared, the touching ones run through the
 /// law W at a time. Returns how many touch; they are active[0..m), in contact order.
-/// With `sums` (the fused step's running sums), what the law and the sums read of each
-/// touching contact a block later is prefetched as the contact is screened: its history and
-/// parameters (first reads, the list is longer than the caches), B's velocity, spin and running
-/// sum (B sits up to a layer of the bed ahead of A). Cache hints only: results are unchanged.
-template <Rolling R, int W>
+/// With Prefetch (the fused step; `sums` are its running sums), what the law and the sums read
+/// of each touching contact a block later is prefetched as the contact is screened: its
+/// history and parameters (first reads: the list is longer than the caches), B's velocity,
+/// spin and running sum (B sits up to a layer of the bed ahead of A). Cache hints only: results
+/// are unchanged.
+template <Rolling R, int W, bool Prefetch = false>
 [[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
                                                Index* active, const PairSum* sums = nullptr) {
   Index ended[kPairBlock];
@@ -520,7 +521,7 @@ template <Rolling R, int W>
   for (Index c = b0; c < b1; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const auto i = static_cast<std::size_t>(s.a[k]), j = static_cast<std::size_t>(s.b[k]);
-    if (sums != nullptr) {
+    if constexpr (Prefetch) {
       __builtin_prefetch(sums + j, 1);
       __builtin_prefetch(s.history + k, 1);
       __builtin_prefetch(s.params + k, 0);
@@ -676,7 +677,7 @@ template <Rolling R, bool Finite, int W>
   for (Index b0 = first[lo];; b0 += kPairBlock) {
     const Index b1 = std::min(b0 + kPairBlock, first[hi]);
     if (b0 < b1) {
-      const Index m = pair_block<R, W>(s.pair, b0, b1, s.dt, t.max_ratio, active, s.sums);
+      const Index m = pair_block<R, W, true>(s.pair, b0, b1, s.dt, t.max_ratio, active, s.sums);
       t.pair_touching += m;
       sum_pairs(s, active, m, own_from, hi);
     }
