@@ -36,6 +36,8 @@ void check_settings(const RelaxationSettings& s, const ElasticMaterial& material
         "scaling would make the requested step unstable)");
   if (!(s.damping_coefficient >= 0.0 && std::isfinite(s.damping_coefficient)))
     throw InputError("relaxation settings: damping_coefficient must be finite and >= 0 1/s");
+  if (!(s.damping_smoothing >= 0.0 && s.damping_smoothing < 1.0))
+    throw InputError("relaxation settings: damping_smoothing must be in [0, 1)");
   if (!(s.max_displacement_ratio > 0.0)) throw InputError("relaxation settings: max_displacement_ratio must be > 0");
   if (s.mass == MassKind::kPhysical && !(material.density() > 0.0))
     throw InputError("relaxation settings: physical masses need a material density > 0 kg/m^3");
@@ -57,7 +59,8 @@ RelaxationSolver::RelaxationSolver(Mesh mesh, const ElasticMaterial& material, R
   const Index ndof = 3 * mesh_.node_count();
   row_sums_ = stiffness_.absolute_row_sums();
   node_stiffness_ = Eigen::VectorXd::Zero(ndof);
-  u_ = v_ = internal_ = previous_internal_ = loads_ = external_ = reactions_ = base_ = Eigen::VectorXd::Zero(ndof);
+  u_ = v_ = internal_ = previous_internal_ = loads_ = external_ = reactions_ = base_ = smoothed_velocity_ =
+      smoothed_increment_ = Eigen::VectorXd::Zero(ndof);
   free_ = Eigen::VectorXd::Ones(ndof);
   group_of_dof_.assign(static_cast<std::size_t>(ndof), -1);
   if (settings_.mass == MassKind::kPhysical) {
@@ -242,13 +245,22 @@ void RelaxationSolver::step() {
   const double* fr = free_.data();
   const double* m = mass_.data();
   const double* kxp = previous_internal_.data();
-  const double* vv = v_.data();
+  // The increment the adaptive rule measures: v^{n−½} and K Δx, averaged with weight β
+  // (settings.damping_smoothing; β = 0 leaves them as they are, bit for bit).
+  const double beta = settings_.damping_smoothing;
+  double* sv = smoothed_velocity_.data();
+  double* sk = smoothed_increment_.data();
+  const double* v_now = v_.data();
+#pragma omp parallel for schedule(static) if (ndof >= kParallelDofs)
+  for (Index i = 0; i < ndof; ++i) {
+    sv[i] = beta * sv[i] + (1.0 - beta) * v_now[i];
+    sk[i] = beta * sk[i] + (1.0 - beta) * (kx[i] - kxp[i]);
+  }
   const StateSums sums = deterministic_sum<StateSums>(ndof, StateSums::Zero(), [&](std::ptrdiff_t i) {
     const double load = p[i] + pe[i];
     const double r = load - kx[i];
     StateSums s;
-    s << fr[i] * r * r, kx[i] * kx[i], load * load, fr[i] * vv[i] * (kx[i] - kxp[i]), fr[i] * m[i] * vv[i] * vv[i],
-        x[i] * x[i];
+    s << fr[i] * r * r, kx[i] * kx[i], load * load, fr[i] * sv[i] * sk[i], fr[i] * m[i] * sv[i] * sv[i], x[i] * x[i];
     return s;
   });
   if (!sums.allFinite()) fail("non-finite displacements or forces");
@@ -265,7 +277,7 @@ void RelaxationSolver::step() {
   const double dt = report_.step;
   if (adaptive) {
     // c = 2 ω₀, ω₀² = Δx_fᵀ K Δx_f / Δx_fᵀ M Δx_f with Δx = x^n − x^{n−1} = Δt v^{n−½} and
-    // K Δx = K x^n − K x^{n−1}. Capped at 2/Δt (beyond, the velocity factor (2 − cΔt) would
+    // K Δx = K x^n − K x^{n−1} (both averaged when damping_smoothing > 0). Capped at 2/Δt (beyond, the velocity factor (2 − cΔt) would
     // change sign; the scheme stays stable but relaxes no faster).
     const double w2 = sums(4) > 0.0 ? std::max(0.0, sums(3) / (dt * sums(4))) : 0.0;
     damping_ = std::min(2.0 * std::sqrt(w2), 2.0 / dt);

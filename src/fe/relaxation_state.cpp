@@ -19,6 +19,8 @@ RelaxationState RelaxationSolver::save_state() const {
   s.external = external_;
   s.node_stiffness = node_stiffness_;
   s.base = base_;
+  s.smoothed_velocity = smoothed_velocity_;
+  s.smoothed_increment = smoothed_increment_;
   for (const ConstraintGroup& g : groups_) {
     for (const Vec3* v : {&g.offset, &g.start, &g.increment}) s.group_motion.insert(s.group_motion.end(), v->data(), v->data() + 3);
     s.group_motion.insert(s.group_motion.end(), {g.length, g.remaining, g.speed});
@@ -44,6 +46,13 @@ void RelaxationSolver::restore_state(const RelaxationState& s) {
   external_ = s.external;
   node_stiffness_ = s.node_stiffness;
   base_ = s.base;
+  if (s.smoothed_velocity.size() == n && s.smoothed_increment.size() == n) {
+    smoothed_velocity_ = s.smoothed_velocity;
+    smoothed_increment_ = s.smoothed_increment;
+  } else {  // a state saved before the averages existed: they restart from the current velocity
+    smoothed_velocity_ = v_;
+    smoothed_increment_ = internal_ - previous_internal_;
+  }
   for (std::size_t k = 0; k < groups_.size(); ++k) {
     const double* m = s.group_motion.data() + kGroupMotionSize * k;
     ConstraintGroup& g = groups_[k];

@@ -589,6 +589,7 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     rs.time_step = f["time_step"].as<double>();
     rs.damping = f["damping"].as<std::string>() == "fixed" ? fe::DampingKind::kFixed : fe::DampingKind::kAdaptive;
     rs.damping_coefficient = f["damping_coefficient"].as<double>();
+    rs.damping_smoothing = f["damping_smoothing"].as<double>();
     rs.mass_scale = f["mass_scale"].as<double>();
     if (rs.mass == fe::MassKind::kPhysical && !(c.materials.structure->density > 0.0))
       rep.fail(mats["structure"], "materials.structure.density", "physical masses need density > 0");

@@ -193,6 +193,9 @@ std::vector<KeySpec> build_schema() {
   s.push_back(nonnegative("fe.time_step", D, "0", "s", "FE step; 0 = automatic (see fedem/fe/relaxation_solver.hpp)"));
   s.push_back(choice("fe.damping", D, "adaptive", "adaptive|fixed", "dynamic-relaxation damping c"));
   s.push_back(nonnegative("fe.damping_coefficient", D, "0", "1/s", "c when damping is fixed"));
+  s.push_back(real("fe.damping_smoothing", D, "0", "-", 0.0, 1.0, false, true,
+                   "adaptive damping: weight β of the moving average of the increment its Rayleigh quotient is taken of "
+                   "(about 1/(1 − β) steps; 0 = the current increment)"));
   s.push_back(real("fe.mass_scale", D, "1.1", "-", 1.0, kInf, false, false, "fictitious mass scale s ≥ 1"));
   s.push_back(text("fe.clamp_set", D, "clamp", "node set a stage's clamp action moves"));
   s.push_back(list("fe.fixed", O, "node sets held fixed"));

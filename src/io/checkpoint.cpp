@@ -251,6 +251,8 @@ void put_fe(hid_t f, const fe::RelaxationState& s) {
   put_vector(g.get(), "external", s.external);
   put_vector(g.get(), "node_stiffness", s.node_stiffness);
   put_vector(g.get(), "base", s.base);
+  put_vector(g.get(), "smoothed_velocity", s.smoothed_velocity);
+  put_vector(g.get(), "smoothed_increment", s.smoothed_increment);
   put_doubles(g.get(), "group_motion", s.group_motion);
   detail::write_attribute(g.get(), "settled", static_cast<long>(s.settled));
   detail::write_attribute(g.get(), "damping", s.damping);
@@ -271,6 +273,10 @@ fe::RelaxationState get_fe(hid_t f) {
   s.external = get_vector(g.get(), "external");
   s.node_stiffness = get_vector(g.get(), "node_stiffness");
   s.base = get_vector(g.get(), "base");
+  if (H5Lexists(g.get(), "smoothed_velocity", H5P_DEFAULT) > 0) {  // absent in older checkpoints
+    s.smoothed_velocity = get_vector(g.get(), "smoothed_velocity");
+    s.smoothed_increment = get_vector(g.get(), "smoothed_increment");
+  }
   s.group_motion = detail::read_doubles(g.get(), "group_motion");
   s.settled = detail::read_long_attribute(g.get(), "settled") != 0;
   s.damping = detail::read_double_attribute(g.get(), "damping");

@@ -74,6 +74,12 @@ struct RelaxationSettings {
   double mass_scale = 1.1;        ///< s ≥ 1 of the fictitious masses
   DampingKind damping = DampingKind::kAdaptive;
   double damping_coefficient = 0.0;     ///< c [1/s] when damping is kFixed, ≥ 0
+  /// β in [0, 1): the adaptive rule takes its Rayleigh quotient of the increment smoothed as
+  /// Δx̄ ← β Δx̄ + (1 − β) Δx (and K Δx̄ alike, so no extra product), a moving average over about
+  /// 1/(1 − β) steps. 0 = the current increment. Loads that jitter every step (sphere contacts
+  /// in a coupled stage) make the raw increment follow the stiffest modes and pin c near its
+  /// cap; the average keeps the slow modes that are still relaxing.
+  double damping_smoothing = 0.0;
   double max_displacement_ratio = 1.0;  ///< instability: RMS |u| / bounding-box diagonal above this
 };
 
@@ -211,6 +217,8 @@ class RelaxationSolver {
   Eigen::VectorXd free_;  ///< 1 at free dofs, 0 at constrained ones
   Eigen::VectorXd u_, v_, internal_, loads_, external_, reactions_;
   Eigen::VectorXd previous_internal_;  ///< K x^{n−1} (adaptive damping)
+  Eigen::VectorXd smoothed_velocity_;   ///< moving average of v^{n−½} = Δx / Δt (damping_smoothing) [m/s]
+  Eigen::VectorXd smoothed_increment_;  ///< moving average of K Δx [N]
   Eigen::VectorXd base_;               ///< constrained dofs: displacement when constrained
   std::vector<ConstraintGroup> groups_;
   std::vector<Index> constrained_dofs_;

@@ -13,6 +13,7 @@ struct RelaxationState {
   Eigen::VectorXd displacement, velocity;   ///< x [m], v at the half step [m/s]
   Eigen::VectorXd internal, previous_internal, reactions;  ///< K x^n, K x^{n−1}, R [N]
   Eigen::VectorXd loads, external, node_stiffness, base;
+  Eigen::VectorXd smoothed_velocity, smoothed_increment;  ///< RelaxationSettings::damping_smoothing
   /// Per constraint group: offset (3), start (3), increment (3), length, remaining, speed.
   std::vector<double> group_motion;
   bool settled = false;
