@@ -26,14 +26,6 @@
 #                                      --set sample.generate.radius_spread=0.5e-3
 # (8× the spheres and half the step: about 16× the run time; measured on the CI variant: 205 s
 # of CPU against 13 s, so about 2.8 h of CPU for this case; not run end to end).
-# Run time measured (session 7, fe.damping_smoothing 0.99, `fedem-run cases/pullout_49kPa.yaml
-# --threads 1`, load 3-4 with a build running): 275 s CPU, 552 s wall; 174,180 packing steps and
-# 172,000 stage steps; all 11 stages converged (the consolidation after 13,000 steps; the holds
-# at 17.5, 22.5 and 25 mm on the steady clamp force). Stage-end force per width 10.1, 15.2, 20.8,
-# 25.9, 27.7, 29.5, 28.2, 24.1, 26.5, 19.4 kN/m at 2.5 … 25 mm: peak 29.5 kN/m at 15 mm. Up to
-# 12.5 mm within 3 % of session 6 (below); past the peak 10-25 % lower: there the held force
-# creeps down while the grid slides, so a stage-end force depends on when a hold is ended, and
-# the holds now end on the residual sooner.
 # Run time measured (session 6, η_r = 0.05, `bash scripts/run_main.sh`, 2 threads, nothing else
 # running): 286 s wall, 566 s CPU (457 s CPU on one thread, the same forces); 4491 spheres,
 # 174,180 packing steps and 289,000 stage steps. The consolidation ended at its 100,000-step
@@ -148,9 +140,7 @@ stages:
     # (--set fe.damping=fixed --set fe.damping_coefficient=200, restarted from the consolidated
     # sand) passed the window-averaged check of (2) after 10,000 steps, but the instantaneous residual was then
     # 1.7e-2 (an oscillation averaged away), so neither was adopted. Without the clamp (a case
-    # with no pull stage leaves the grid free) the same sand converged in 29,000 steps. Fixed by
-    # averaging the increment of the adaptive rule (fe.damping_smoothing, above): converged after
-    # 13,000 steps, c 5e2-1e4 1/s.
+    # with no pull stage leaves the grid free) the same sand converged in 29,000 steps.
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000

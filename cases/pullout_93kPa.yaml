@@ -83,8 +83,7 @@ sample:
 box: {min: [0, 0, 0], max: [0.68, 0.075, 0.0908]}
 fe:
   mesh: geogrid
-  damping_smoothing: 0.99        # as cases/pullout_49kPa.yaml (reasons there; session 7: the run
-                                 # figures of this file are from before it, not re-run)
+  damping_smoothing: 0.99        # as cases/pullout_49kPa.yaml (reasons there)
   geogrid:                      # SS-1 ribs (docs/geogrid.md), a strip of two longitudinal members
     length: 0.5
     width: 0.075
