@@ -92,13 +92,6 @@ sample:
 box: {min: [0, 0, 0], max: [0.68, 0.075, 0.0908]}
 fe:
   mesh: geogrid
-  # The adaptive damping's Rayleigh quotient of the increment averaged over ~100 steps
-  # (fe.damping_smoothing, session 7): the contact loads jitter every DE step, and with the raw
-  # increment c sat at 7e4-3.3e5 1/s (half its cap) once the residual reached 1e-2, so the
-  # consolidation ran into its 100,000-step limit at FE residual 0.0115 (see the stage). With
-  # β = 0.99 c stays at 5e2-1e4 1/s and the same consolidation converged after 13,000 steps
-  # (β = 0.9: 18,000).
-  damping_smoothing: 0.99
   geogrid:                      # SS-1 ribs (docs/geogrid.md), a strip of two longitudinal members
     length: 0.5
     width: 0.075

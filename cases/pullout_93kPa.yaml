@@ -83,7 +83,6 @@ sample:
 box: {min: [0, 0, 0], max: [0.68, 0.075, 0.0908]}
 fe:
   mesh: geogrid
-  damping_smoothing: 0.99        # as cases/pullout_49kPa.yaml (reasons there)
   geogrid:                      # SS-1 ribs (docs/geogrid.md), a strip of two longitudinal members
     length: 0.5
     width: 0.075

@@ -39,7 +39,6 @@ sample:
 box: {min: [0, 0, 0], max: [0.2, 0.075, 0.0608]}
 fe:
   mesh: geogrid
-  damping_smoothing: 0.99       # as the full case (reasons there)
   geogrid:                      # SS-1 ribs (docs/geogrid.md), a strip of two longitudinal members
     length: 0.157895   # 6 of the 19 pitches of the 0.5 m grid
     width: 0.075
