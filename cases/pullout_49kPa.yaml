@@ -134,6 +134,13 @@ stages:
     # sand) passed the window-averaged check of (2) after 10,000 steps, but the instantaneous residual was then
     # 1.7e-2 (an oscillation averaged away), so neither was adopted. Without the clamp (a case
     # with no pull stage leaves the grid free) the same sand converged in 29,000 steps.
+    # (3) fe.damping_smoothing 0.99 (the adaptive rule's quotient of the increment averaged over
+    # ~100 steps, session 7): c stayed at 5e2-1e4 1/s and this consolidation converged after
+    # 13,000 steps; the whole case took 275 s CPU on one thread, all 11 stages converged, forces
+    # within 3 % of the ones above up to 12.5 mm and 10-25 % lower past the peak (peak 29.5 kN/m
+    # at 15 mm). But cases/pullout_93kPa.yaml, which converges in 15,000 steps without it, then
+    # ran into the 100,000-step limit at FE residual 0.0078. One case better, one worse: not
+    # adopted; the option stays (default 0), with its test.
     tolerances: {unbalanced_force: 0.01, servo_stress: 0.02, fe_residual: 1e-3}
     limits: {max_steps: 100000}
     check_every: 1000
