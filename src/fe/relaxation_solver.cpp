@@ -245,24 +245,33 @@ void RelaxationSolver::step() {
   const double* fr = free_.data();
   const double* m = mass_.data();
   const double* kxp = previous_internal_.data();
-  // The increment the adaptive rule measures: v^{n−½} and K Δx, averaged with weight β
-  // (settings.damping_smoothing; β = 0 leaves them as they are, bit for bit).
-  const double beta = settings_.damping_smoothing;
-  double* sv = smoothed_velocity_.data();
-  double* sk = smoothed_increment_.data();
+  // The increment the adaptive rule measures: v^{n−½} and K Δx, or with damping_smoothing β > 0
+  // their moving averages (updated only then: fixed damping and β = 0 read the raw increment).
   const double* v_now = v_.data();
+  const bool smoothed = adaptive && settings_.damping_smoothing > 0.0;
+  if (smoothed) {
+    const double beta = settings_.damping_smoothing;
+    double* sv = smoothed_velocity_.data();
+    double* sk = smoothed_increment_.data();
 #pragma omp parallel for schedule(static) if (ndof >= kParallelDofs)
-  for (Index i = 0; i < ndof; ++i) {
-    sv[i] = beta * sv[i] + (1.0 - beta) * v_now[i];
-    sk[i] = beta * sk[i] + (1.0 - beta) * (kx[i] - kxp[i]);
+    for (Index i = 0; i < ndof; ++i) {
+      sv[i] = beta * sv[i] + (1.0 - beta) * v_now[i];
+      sk[i] = beta * sk[i] + (1.0 - beta) * (kx[i] - kxp[i]);
+    }
   }
-  const StateSums sums = deterministic_sum<StateSums>(ndof, StateSums::Zero(), [&](std::ptrdiff_t i) {
-    const double load = p[i] + pe[i];
-    const double r = load - kx[i];
-    StateSums s;
-    s << fr[i] * r * r, kx[i] * kx[i], load * load, fr[i] * sv[i] * sk[i], fr[i] * m[i] * sv[i] * sv[i], x[i] * x[i];
-    return s;
-  });
+  const auto state_sums = [&](const double* vq, auto increment) {
+    return deterministic_sum<StateSums>(ndof, StateSums::Zero(), [&](std::ptrdiff_t i) {
+      const double load = p[i] + pe[i];
+      const double r = load - kx[i];
+      StateSums s;
+      s << fr[i] * r * r, kx[i] * kx[i], load * load, fr[i] * vq[i] * increment(i), fr[i] * m[i] * vq[i] * vq[i],
+          x[i] * x[i];
+      return s;
+    });
+  };
+  const double* sk = smoothed_increment_.data();
+  const StateSums sums = smoothed ? state_sums(smoothed_velocity_.data(), [sk](std::ptrdiff_t i) { return sk[i]; })
+                                  : state_sums(v_now, [kx, kxp](std::ptrdiff_t i) { return kx[i] - kxp[i]; });
   if (!sums.allFinite()) fail("non-finite displacements or forces");
   const double rms = std::sqrt(sums(5) / static_cast<double>(node_count()));
   if (rms > settings_.max_displacement_ratio * diagonal_) {
