@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <limits>
 #include <random>
 
 #include "fedem/core/parallel.hpp"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   int threads = fedem::thread_count();
   std::string packing, save;
   bool settle_packing = false;
+  double skin_ratio = 0.0;
   po::options_description opts("fedem-bench-de options");
   opts.add_options()("help,h", "show this help")
       ("particles", po::value(&particles)->default_value(particles), "number of spheres (ignored with --packing)")
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
       ("steps", po::value(&steps)->default_value(steps), "timed steps after settling")
       ("packing", po::value(&packing), "start from this settled `x y z r` bed instead of preparing one")
       ("save-packing", po::value(&save), "write the settled bed as `x y z r` to this file")
-      ("settle", po::bool_switch(&settle_packing), "settle a --packing bed before timing (as a prepared one)");
+      ("settle", po::bool_switch(&settle_packing), "settle a --packing bed before timing (as a prepared one)")
+      ("skin", po::value(&skin_ratio), "Verlet skin as a multiple of the smallest radius (default: the solver's)");
   po::variables_map vm;
   try {
     po::store(po::parse_command_line(argc, argv, opts), vm);
@@ -71,6 +74,10 @@ int main(int argc, char** argv) {
 
   SolverSettings settings;
   settings.local_damping = 0.2;
+  if (vm.count("skin") && !(skin_ratio > 0.0)) {
+    std::cerr << "fedem-bench-de: --skin must be > 0\n";
+    return 2;
+  }
   Solver s(settings);
   const int sand = s.materials().add(pullout_sand());  // Table 1, η_r = 0.1
   const int smooth = s.materials().add(smooth_wall(pullout_sand()));
@@ -95,6 +102,11 @@ int main(int argc, char** argv) {
     }
   }
   s.sort_particles_spatially();
+  if (skin_ratio > 0.0) {
+    double r_min = std::numeric_limits<double>::infinity();
+    for (const double r : s.particles().radius) r_min = std::min(r_min, r);
+    s.settings().skin = skin_ratio * r_min;
+  }
   const double dt = 0.5 * p_wave_time_step(s.particles(), s.materials());
   s.settings().time_step = dt;
   s.initialize();
@@ -132,10 +144,10 @@ int main(int argc, char** argv) {
   const double n = static_cast<double>(s.particles().size());
   std::printf(
       "{\"benchmark\":\"de_bed\",\"particles\":%d,\"threads\":%d,\"steps\":%ld,\"dt\":%.6e,\"contacts\":%d,"
-      "\"wall_contacts\":%d,\"coordination\":%.3f,\"unbalanced_force_ratio\":%.4e,\"rebuilds\":%ld,"
+      "\"wall_contacts\":%d,\"listed_pairs\":%d,\"skin\":%.4e,\"coordination\":%.3f,\"unbalanced_force_ratio\":%.4e,\"rebuilds\":%ld,"
       "\"settle_steps\":%ld,\"settle_seconds\":%.2f,\"seconds\":%.4f,\"seconds_per_step\":%.6e,"
       "\"particle_steps_per_second\":%.4e,\"cpu_seconds_per_step\":%.6e,\"state_checksum\":\"%016llx\"}\n",
-      s.particles().size(), threads, steps, dt, st.pair_contacts, st.wall_contacts, s.coordination_number(),
+      s.particles().size(), threads, steps, dt, st.pair_contacts, st.wall_contacts, s.pair_contacts().size(), s.skin(), s.coordination_number(),
       s.unbalanced_force_ratio(), s.rebuild_count() - rebuilds_before, s.step_count() - steps, prep_seconds, seconds,
       seconds / static_cast<double>(steps), n * static_cast<double>(steps) / seconds, cpu_seconds / static_cast<double>(steps),
       static_cast<unsigned long long>(s.state_checksum()));
