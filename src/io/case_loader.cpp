@@ -312,6 +312,7 @@ void read_dense_generation(const YAML::Node& g, scene::SampleGeneration& gen, co
   gen.deposit.equilibrium_tolerance = d["equilibrium_tolerance"].as<double>();
   gen.deposit.max_steps_per_layer = d["max_steps_per_layer"].as<long>();
   gen.deposit.level = d["level"].as<bool>();
+  if (d["friction_angle"]) gen.deposit.friction = std::tan(d["friction_angle"].as<double>() * std::numbers::pi / 180.0);
   gen.upscaling = g["upscaling"].as<double>();
   if (const YAML::Node sv = g["sieve"])
     for (std::size_t i = 0; i < sv.size(); ++i) gen.sieve.push_back({sv[i]["size"].as<double>(), sv[i]["passing"].as<double>()});

@@ -139,6 +139,9 @@ std::vector<KeySpec> build_schema() {
                    "solid fraction of the released cloud"));
   s.push_back(positive("sample.generate.deposit.equilibrium_tolerance", D, "0.01", "-", "unbalanced-force ratio of a settled layer"));
   s.push_back(integer("sample.generate.deposit.max_steps_per_layer", D, "1000000", 1, 1e15, "step limit per layer"));
+  s.push_back(real("sample.generate.deposit.friction_angle", O, "", "deg", 0.0, 90.0, false, true,
+                   "interparticle friction angle while the layers are rained and settle (default: the particle "
+                   "material's); lower gives a denser deposit, the scene then runs with the material's friction"));
   s.push_back(flag("sample.generate.deposit.level", D, "false",
                    "level the bed at box_min.z + layers × layer_thickness: spheres reaching above it are removed (a "
                    "surface screeded flat); a split placement levels every slab at its top"));

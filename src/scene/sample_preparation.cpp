@@ -70,7 +70,10 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
                "prepare_dense_sample: method must be pack or deposit");
   const de::SizeDistribution sizes = diameter_distribution(g);
   de::Solver prep(preparation_settings(run));
-  const int grain = prep.materials().add(particle);
+  // A deposit may be rained with a lower interparticle friction than the scene's (denser).
+  de::Material raining = particle;
+  if (g.method == PackingMethod::kDeposit && !std::isnan(g.deposit.friction)) raining.friction = g.deposit.friction;
+  const int grain = prep.materials().add(raining);
   const int wall = prep.materials().add(de::smooth_wall(particle));
   SamplePreparationReport rep;
   rep.method = g.method;

@@ -73,6 +73,10 @@ struct DepositGeneration {
   double cloud_solid_fraction = 0.25;  ///< of the released cloud [-]
   double equilibrium_tolerance = 0.01;
   long max_steps_per_layer = 1'000'000;
+  /// tan φ between the spheres while they are rained and settle [-]; NaN = the particle
+  /// material's. A lower value gives a denser deposit (the spheres slide into a closer
+  /// packing); the scene then runs with the material's friction (DESIGN §1.2).
+  double friction = std::numeric_limits<double>::quiet_NaN();
   /// Level the bed at the nominal top (box_min.z + layers × layer_thickness): the spheres
   /// reaching above it are removed, as a surface screeded flat.
   bool level = false;

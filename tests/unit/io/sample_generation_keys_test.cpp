@@ -2,6 +2,8 @@
 // bad combinations named by file, key path and line.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <string>
 
 #include "fedem/core/error.hpp"
@@ -71,6 +73,22 @@ TEST(SampleGenerationKeys, DepositKeys) {
   EXPECT_EQ(g.method, fedem::scene::PackingMethod::kDeposit);
   EXPECT_EQ(g.deposit.layers, 3);
   EXPECT_DOUBLE_EQ(g.deposit.layer_thickness, 0.01);
+  EXPECT_TRUE(std::isnan(g.deposit.friction));  // absent: rained with the particle material's friction
+}
+
+TEST(SampleGenerationKeys, DepositFrictionAngleIsReadAsTangent) {
+  const auto deposit = [&](const std::string& keys) {
+    return replace(replace(kCase, "method: pack", "method: deposit"),
+                   "    pack: {target_porosity: 0.39, initial_friction_factor: 0.5}\n", "    deposit: {" + keys + "}\n");
+  };
+  const auto c = load_case_text(deposit("layers: 3, layer_thickness: 0.01, friction_angle: 5"), "case.yaml");
+  EXPECT_NEAR(c.sample->generate->deposit.friction, 0.0874886635, 1e-9);  // tan 5°
+  EXPECT_DOUBLE_EQ(load_case_text(deposit("layers: 1, friction_angle: 0"), "case.yaml").sample->generate->deposit.friction,
+                   0.0);
+  // 90° would be a friction without bound: refused with the key's path and line.
+  const std::string msg = error_of(deposit("layers: 1, friction_angle: 90"));
+  EXPECT_NE(msg.find("sample.generate.deposit.friction_angle"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("case.yaml:"), std::string::npos) << msg;
 }
 
 TEST(SampleGenerationKeys, SieveCurveIsScaledByTheUpscalingFactor) {
