@@ -52,6 +52,14 @@
 #                          not a state of rest. A stage past failure plunges at the speed cap.
 #   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
 #                          control (§4.1 "stress control mechanism").
+#   footing block          walls[].thickness 0.05 m: the footing is a rigid block (its height is
+#                          not given; 0.05 m is 2/3 B and deeper than the largest sphere), so the
+#                          sand beside it meets its side faces. A plate of no thickness let a
+#                          sphere heaved beside its edge sit behind its plane and meet the rim at
+#                          once with most of its radius in overlap when it crossed back (session 8:
+#                          the CI N = 1 run on the denser deposit stopped so, 83 % of a radius at
+#                          30 kPa; with the block it runs through). With the previous deposit the
+#                          CI runs were bitwise unchanged by the block.
 #   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
 #   FE substeps n = 1      one DE step per FE step, with relaxation masses, as the pullout cases:
 #                          the relaxation masses that make Δt_FE = n Δt_DE stable grow as n², so
@@ -109,7 +117,7 @@ walls:
   - {name: y_min, point: [0.55, 0, 0.45], normal: [0, 1, 0]}
   - {name: y_max, point: [0.55, 0.081818, 0.45], normal: [0, -1, 0]}
   # B = 76 mm across x, the whole slice along y; area B × W for the pressure.
-  - {name: footing, point: [0.55, 0.040909, 0.92], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038,
+  - {name: footing, point: [0.55, 0.040909, 0.92], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038, thickness: 0.05,
      area: 6.21818e-3}
 footing: {wall: footing, friction_angle: 34.216, place_on_surface: true}
 fe:

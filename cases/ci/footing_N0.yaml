@@ -36,6 +36,8 @@
 # settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice needs a denser
 # cloud to fit under the cap).
 #
+# footing block: walls[].thickness 0.05 m, as the full case (reasons there).
+#
 # Increments: 15, 30 and 45 kPa, each held 0.6 s of simulated time (stages[].duration, about
 # 41,000 steps), not to a convergence test (cases/footing_N1.yaml says why). The pressures stay
 # below the unreinforced CI sample's failure: in a run at 20, 40, 60 kPa the N = 0 footing could
@@ -51,7 +53,8 @@
 # With seed 7 the sample fails at 30 kPa (21.4 mm, the servo holding only 28 kPa) and the run
 # stopped at 45 kPa on a DE instability (a contact overlap of 99.5 % of a radius): the footing is
 # one plane, and a sphere heaved over its edge can sit behind it and be met again from behind
-# when the footing rises; a footing block with side faces is the fix (not done here).
+# when the footing rises; a footing block with side faces is the fix (done in session 8:
+# walls[].thickness, see "footing block" in cases/footing_N1.yaml).
 #
 # Reference and tolerance: cases/ci/reference/footing_N0.csv is this case's own run (its header
 # says which), footing_settlement at the stage ends against the stage index (the stage, not the
@@ -95,7 +98,7 @@ walls:
   - {name: y_min, point: [0.15, 0, 0.1], normal: [0, 1, 0]}
   - {name: y_max, point: [0.15, 0.054545, 0.1], normal: [0, -1, 0]}
   # B = 76 mm across x, the whole slice along y; area B × W for the pressure.
-  - {name: footing, point: [0.15, 0.027273, 0.17], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038,
+  - {name: footing, point: [0.15, 0.027273, 0.17], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038, thickness: 0.05,
      area: 4.14545e-3}
 footing: {wall: footing, friction_angle: 34.216, place_on_surface: true}
 stages:

@@ -37,6 +37,8 @@
 # settle stage before loading, deposit cloud solid fraction 0.4 (a thin slice needs a denser
 # cloud to fit under the cap).
 #
+# footing block: walls[].thickness 0.05 m, as the full case (reasons there).
+#
 # Increments: 15, 30 and 45 kPa, each held 0.6 s of simulated time (stages[].duration, about
 # 41,000 steps), not to a convergence test (cases/footing_N1.yaml says why). The pressures stay
 # below the unreinforced CI sample's failure: in a run at 20, 40, 60 kPa the N = 0 footing could
@@ -112,7 +114,7 @@ walls:
   - {name: y_min, point: [0.15, 0, 0.1], normal: [0, 1, 0]}
   - {name: y_max, point: [0.15, 0.054545, 0.1], normal: [0, -1, 0]}
   # B = 76 mm across x, the whole slice along y; area B × W for the pressure.
-  - {name: footing, point: [0.15, 0.027273, 0.17], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038,
+  - {name: footing, point: [0.15, 0.027273, 0.17], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038, thickness: 0.05,
      area: 4.14545e-3}
 footing: {wall: footing, friction_angle: 34.216, place_on_surface: true}
 fe:

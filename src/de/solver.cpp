@@ -194,8 +194,13 @@ void Solver::rebuild_neighbors() {
     for (Index w = 0; w < static_cast<Index>(walls_.size()); ++w) {
       const double d = walls_[static_cast<std::size_t>(w)].distance(x);
       const Wall& wall = walls_[static_cast<std::size_t>(w)];
-      // A finite wall: within the skin of its rectangle, and never from behind.
-      if (d < r + skin_ && d > (finite_walls_ && wall.finite() ? 0.0 : -r) && (!finite_walls_ || wall.covers(x, r + skin_))) {
+      // A finite wall: within the skin of its rectangle, and never from behind a plate; a block
+      // (a wall with a thickness) also from beside it.
+      const bool near = finite_walls_ && wall.finite() && wall.thickness > 0.0
+                            ? wall.from_nearest_point(x).norm() < r + skin_
+                            : d < r + skin_ && d > (finite_walls_ && wall.finite() ? 0.0 : -r) &&
+                                  (!finite_walls_ || wall.covers(x, r + skin_));
+      if (near) {
         wa.push_back(i);
         wb.push_back(w);
       }

@@ -330,11 +330,12 @@ template <Rolling R, bool Finite>
   double overlap = r - dw;
   if constexpr (Finite) {
     // Finite wall: contact with the nearest point of its rectangle (the face, or its rim when
-    // the centre projects outside); a centre behind the plane does not touch (wall.hpp).
+    // the centre projects outside) or of its block; a centre behind a plate does not touch
+    // (wall.hpp).
     if (w.finite()) {
       const Vec3 g = w.from_nearest_point(s.position[i]);
       const double gn = g.norm();
-      overlap = dw > 0.0 ? r - gn : 0.0;
+      overlap = w.touchable_from(s.position[i], g) ? r - gn : 0.0;
       if (overlap > 0.0) n = g / gn;
     }
   }

@@ -522,6 +522,9 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       w.max_speed = n["max_speed"].as<double>();
       w.half_u = n["half_u"].as<double>();
       w.half_v = n["half_v"].as<double>();
+      w.thickness = n["thickness"].as<double>();
+      if (w.thickness > 0.0 && !w.finite())
+        rep.fail(n["thickness"], p + ".thickness", "only a finite wall (half_u or half_v given) has a thickness");
       if (w.finite()) {
         if (!n["axis"]) rep.fail(n, p + ".axis", "a finite wall (half_u or half_v given) needs axis");
         require_unit(n["axis"], p + ".axis", rep);

@@ -164,8 +164,11 @@ std::vector<KeySpec> build_schema() {
                    "in-plane unit axis u of a finite wall's rectangle (required when half_u or half_v is finite)"));
   s.push_back(positive("walls[].half_u", D, ".inf", "m", "half-width of the wall along axis, about point; .inf = unbounded"));
   s.push_back(positive("walls[].half_v", D, ".inf", "m",
-                       "half-width along normal × axis; a particle whose centre projects outside the rectangle does "
-                       "not touch the wall; a finite servo wall with area 0 takes the rectangle's area"));
+                       "half-width along normal × axis; a particle whose centre projects outside the rectangle "
+                       "touches its rim; a finite servo wall with area 0 takes the rectangle's area"));
+  s.push_back(nonnegative("walls[].thickness", D, "0", "m",
+                          "depth of a finite wall behind its face: a block (a footing) whose side faces touch the "
+                          "spheres beside it; 0 = a plate, touched from the front only (fedem/de/wall.hpp)"));
   // ---- fe -----------------------------------------------------------------------------------
   s.push_back(section("fe", O, "the FE structure; absent = no FE domain"));
   s.push_back(choice("fe.mesh", R, "", "geogrid|gmsh", "generated geogrid (fe.geogrid) or a Gmsh MSH 4.1 hex8 file"));

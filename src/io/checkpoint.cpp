@@ -103,7 +103,7 @@ void put_de(hid_t f, const de::SolverState& s) {
   {
     H5Handle w = detail::create_group(g.get(), "walls");
     std::vector<Vec3> point, normal, velocity, force, displacement, axis;
-    std::vector<double> target, area, relaxation, speed, stiffness, half_u, half_v;
+    std::vector<double> target, area, relaxation, speed, stiffness, half_u, half_v, thickness;
     std::vector<int> material, control, count;
     for (const de::Wall& x : s.walls) {
       point.push_back(x.point);
@@ -114,6 +114,7 @@ void put_de(hid_t f, const de::SolverState& s) {
       axis.push_back(x.axis);
       half_u.push_back(x.half_u);
       half_v.push_back(x.half_v);
+      thickness.push_back(x.thickness);
       target.push_back(x.target_stress);
       area.push_back(x.area);
       relaxation.push_back(x.servo_relaxation);
@@ -131,6 +132,7 @@ void put_de(hid_t f, const de::SolverState& s) {
     put_vec3s(w.get(), "axis", axis);
     put_doubles(w.get(), "half_u", half_u);
     put_doubles(w.get(), "half_v", half_v);
+    put_doubles(w.get(), "thickness", thickness);
     put_doubles(w.get(), "target_stress", target);
     put_doubles(w.get(), "area", area);
     put_doubles(w.get(), "servo_relaxation", relaxation);
@@ -191,6 +193,9 @@ de::SolverState get_de(hid_t f, const std::vector<std::string>& wall_names) {
                speed = detail::read_doubles(w.get(), "max_speed"),
                stiffness = detail::read_doubles(w.get(), "contact_stiffness"),
                half_u = detail::read_doubles(w.get(), "half_u"), half_v = detail::read_doubles(w.get(), "half_v");
+    // Absent in checkpoints written before walls had a thickness: plates.
+    const auto thickness = H5Lexists(w.get(), "thickness", H5P_DEFAULT) > 0 ? detail::read_doubles(w.get(), "thickness")
+                                                                           : std::vector<double>{};
     const auto material = get_ints<int>(w.get(), "material"), control = get_ints<int>(w.get(), "control"),
                count = get_ints<int>(w.get(), "contact_count");
     if (point.size() != wall_names.size()) throw InputError("checkpoint: its walls do not match the case");
@@ -205,6 +210,7 @@ de::SolverState get_de(hid_t f, const std::vector<std::string>& wall_names) {
       x.axis = axis[i];
       x.half_u = half_u[i];
       x.half_v = half_v[i];
+      if (!thickness.empty()) x.thickness = thickness[i];
       x.target_stress = target[i];
       x.area = area[i];
       x.servo_relaxation = relaxation[i];

@@ -23,9 +23,13 @@ enum class WallControl {
 /// split shear box): a plate of no thickness. A particle touches the rectangle's nearest point
 /// to its centre: its face when the centre projects inside (normal = the wall's), its rim when it
 /// projects outside (normal from the rim point to the centre, so a sphere slides off an edge
-/// instead of meeting it face-on with a sudden overlap). A centre behind the plane does not
-/// touch: the plate's back is not a contact surface. A servo wall with both half-widths finite
-/// and area 0 takes the rectangle's area 4 half_u half_v.
+/// instead of meeting it face-on with a sudden overlap). A plate (thickness 0) is touched from
+/// the front only: a centre behind the plane does not touch. A finite wall with a thickness is
+/// a block reaching that far behind its face (a footing): a sphere beside it touches its side
+/// faces, so a sphere whose centre crosses the face's plane next to the rim keeps a continuous
+/// contact instead of meeting a plate's rim with an overlap it had no contact to build up. A
+/// centre inside the block does not touch. A servo wall with both half-widths finite and area 0
+/// takes the rectangle's area 4 half_u half_v.
 ///
 /// Contact stiffness: a wall takes the particle's radius as its own in Eq. 5 (as YADE's
 /// wall-sphere geometry does), so with equal moduli K_N = E r.
@@ -41,6 +45,7 @@ struct Wall {
   Vec3 axis = Vec3::UnitX();        ///< in-plane unit vector u (used only by a finite wall)
   double half_u = std::numeric_limits<double>::infinity();  ///< half-width along axis [m]
   double half_v = std::numeric_limits<double>::infinity();  ///< half-width along normal × axis [m]
+  double thickness = 0.0;           ///< depth of a finite wall's block behind its face [m]; 0 = a plate
 
   // Servo control (kServo). Each step the wall moves along its normal by
   //   Δ = γ (σ_target − σ) A / K_wall,  |Δ| ≤ v_max Δt,
@@ -67,12 +72,19 @@ struct Wall {
   [[nodiscard]] double distance(const Vec3& x) const { return (x - point).dot(normal); }
   /// Whether either half-width is finite.
   [[nodiscard]] bool finite() const { return std::isfinite(half_u) || std::isfinite(half_v); }
-  /// x minus its nearest point on the rectangle [m] (= distance(x) normal when x projects inside).
+  /// x minus its nearest point on the rectangle, or on the block of a wall with a thickness
+  /// [m] (= distance(x) normal when x lies in front and projects inside; 0 inside the block).
   [[nodiscard]] Vec3 from_nearest_point(const Vec3& x) const {
     const Vec3 d = x - point;
     const Vec3 v = normal.cross(axis);
     const double du = d.dot(axis), dv = d.dot(v);
-    return d - std::clamp(du, -half_u, half_u) * axis - std::clamp(dv, -half_v, half_v) * v;
+    const Vec3 g = d - std::clamp(du, -half_u, half_u) * axis - std::clamp(dv, -half_v, half_v) * v;
+    if (!(thickness > 0.0)) return g;
+    return g - std::clamp(d.dot(normal), -thickness, 0.0) * normal;
+  }
+  /// Whether a sphere with centre x can touch this finite wall: from the front, or beside a block.
+  [[nodiscard]] bool touchable_from(const Vec3& x, const Vec3& from_nearest) const {
+    return distance(x) > 0.0 || (thickness > 0.0 && from_nearest.squaredNorm() > 0.0);
   }
   /// Whether the point projects into the rectangle grown by `margin` [m] on every side.
   [[nodiscard]] bool covers(const Vec3& x, double margin = 0.0) const {

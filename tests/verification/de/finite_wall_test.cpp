@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "fedem/core/error.hpp"
 #include "fedem/de/solver.hpp"
@@ -200,4 +201,66 @@ TEST(FiniteWall, RimContactPushesAlongTheLineFromTheEdge) {
   EXPECT_NEAR(f.x(), f.z(), 1e-12 * f.norm());
   EXPECT_NEAR(f.y(), 0.0, 1e-12 * f.norm());
   EXPECT_GT(f.x(), 0.0);
+}
+
+namespace {
+/// Force on a weightless sphere of radius r with centre x by the finite floor (±5 r along x,
+/// ±10 r along y) of the given thickness; and the wall's contact count.
+std::pair<Vec3, int> floor_force_on(const Vec3& x, double thickness) {
+  SolverSettings st;
+  st.gravity = Vec3::Zero();
+  Solver s(st);
+  s.materials().add(test::grain("smooth", 1e7, 0.0));
+  Wall w = finite_floor(5 * kR, 10 * kR, 0);
+  w.thickness = thickness;
+  s.add_wall(w);
+  s.particles().add(x, kR, 0, s.materials());
+  s.initialize();
+  return {-s.walls()[0].force, s.walls()[0].contact_count};
+}
+}  // namespace
+
+TEST(FiniteWall, BlockSideFacePushesASphereBesideIt) {
+  test::use_one_thread_for_small_scene();
+  // The floor as a block 4 r deep (below z = 0). A sphere beside its +u side face, centre 0.4 r
+  // out and 2 r below the face's plane: overlap 0.6 r on the side face, pushed along +x with
+  // K_N Δ = E r · 0.6 r. A plate of the same extent does not touch it (behind its plane).
+  const Vec3 beside(5.4 * kR, 0.0, -2.0 * kR);
+  const auto [f_block, n_block] = floor_force_on(beside, 4 * kR);
+  EXPECT_EQ(n_block, 1);
+  EXPECT_NEAR(f_block.x(), 1e7 * kR * 0.6 * kR, 1e-9 * 1e7 * kR * kR);
+  EXPECT_NEAR(f_block.y(), 0.0, 1e-12 * f_block.norm());
+  EXPECT_NEAR(f_block.z(), 0.0, 1e-12 * f_block.norm());
+  const auto [f_plate, n_plate] = floor_force_on(beside, 0.0);
+  EXPECT_EQ(n_plate, 0);
+  EXPECT_EQ(f_plate.norm(), 0.0);
+  // Below the block's bottom face (4 r down), beside its edge: the bottom rim's contact, as
+  // a plate's rim from the other side.
+  const auto [f_bottom, n_bottom] = floor_force_on(Vec3(5.6 * kR, 0.0, -4.6 * kR), 4 * kR);
+  EXPECT_EQ(n_bottom, 1);
+  EXPECT_NEAR(f_bottom.x(), -f_bottom.z(), 1e-12 * f_bottom.norm());
+  EXPECT_NEAR(f_bottom.norm(), 1e7 * kR * (kR - std::sqrt(0.72) * kR), 1e-9 * 1e7 * kR * kR);
+}
+
+TEST(FiniteWall, BlockContactIsContinuousWhereAPlatesRimContactEnds) {
+  test::use_one_thread_for_small_scene();
+  // A sphere 0.4 r beside the edge, its centre just in front of the face's plane and just
+  // behind it. In front, both the plate and the block push it along +x with overlap 0.6 r (the
+  // rim at its centre's height). Behind, the plate's contact vanishes (a jump of 0.6 r of
+  // overlap that a sphere crossing back meets at once); the block's continues unchanged.
+  const double eps = 1e-9 * kR;
+  const double f_expected = 1e7 * kR * 0.6 * kR;
+  for (double thickness : {0.0, 4 * kR}) {
+    const auto [f_front, n_front] = floor_force_on(Vec3(5.4 * kR, 0.0, eps), thickness);
+    EXPECT_EQ(n_front, 1);
+    EXPECT_NEAR(f_front.x(), f_expected, 1e-6 * f_expected) << "thickness " << thickness;
+  }
+  const auto [f_plate, n_plate] = floor_force_on(Vec3(5.4 * kR, 0.0, -eps), 0.0);
+  EXPECT_EQ(n_plate, 0);
+  const auto [f_block, n_block] = floor_force_on(Vec3(5.4 * kR, 0.0, -eps), 4 * kR);
+  EXPECT_EQ(n_block, 1);
+  EXPECT_NEAR(f_block.x(), f_expected, 1e-6 * f_expected);
+  EXPECT_NEAR(f_block.z(), 0.0, 1e-6 * f_expected);
+  // A centre inside the block (a sphere more than its radius into it) does not touch.
+  EXPECT_EQ(floor_force_on(Vec3(4.0 * kR, 0.0, -2.0 * kR), 4 * kR).second, 0);
 }
