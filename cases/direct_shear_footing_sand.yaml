@@ -24,7 +24,7 @@
 #
 # Full case: a 300 × 300 mm box (about 30 mean diameters), 8 layers (~200 mm), 20 mm of shear
 # (6.7 % of L), ~17,000 spheres. The CI variant is cases/ci/direct_shear_footing_sand.yaml (the
-# same test at half the size; its measured peak, 37.5°, misses the paper's 41°: see there).
+# same test at half the size; its peak, 41.4°, is within 0.5° of this case's).
 #
 # Parameters the paper does not give, chosen here:
 #   η_r = 0.1              rolling friction coefficient (the project's value for both sands,
@@ -40,18 +40,32 @@
 #   shear speed 0.04 m/s   inertial number I ≈ 5e-4 for a ~10 d shear band (quasi-static, < 1e-3).
 #   top wall max_speed     0.5 m/s so it closes the ~0.2 m above the deposited bed in 0.4 s.
 #
-# Run time measured (session 7, `fedem-run cases/direct_shear_footing_sand.yaml --threads 1`,
-# OMP_WAIT_POLICY=passive, 2-core machine at load 3.5-5.5 with other runs and a helper's builds):
-# 1069 s CPU, 38 min 30 s wall, 52 MB; 17,817 spheres deposited in 333,533 DE steps (porosity
-# 0.460), consolidation 42,700 steps, shear 56,788 steps (0.5 s at Δt 8.8e-6 s). All stages
-# converged. Session 6 (before the frame plates) stopped on a DE instability at 18.7 mm, 915 s
-# CPU: "a contact overlap reached 99.7 % of the smaller radius" with Δt well under its bound.
-# Measured result: mobilised friction angle 16.9° at 2 mm, 26.0° at 5 mm, 31.3° at 10 mm, 32.7° at
-# 15 mm, 32.2° at 20 mm; peak 33.2° at 13.7 mm, then a slight softening (session 6 up to its stop:
-# 16.6°, 26.1°, 31.7° at 2, 5, 10 mm). The paper's target is 41°: MISSED by 7.8°, more than the CI
-# variant (37.7°, half the box; why the smaller box gives the larger angle is not resolved). Not tuned: the free parameters
-# (η_r, the deposit's density: porosity 0.46 here, a loose bed, against the laboratory sand's
-# 0.34 at D_r 70 %) are shared with the footing cases and would have to be calibrated with them.
+#   raining friction 5°    sample.generate.deposit.friction_angle: the spheres are rained and
+#                          settle with tan 5° between them, then the test runs with Table 2's
+#                          0.68. The calibrated parameter (below): the laboratory sand was rained
+#                          to D_r 70 % (porosity 0.34 from 17.14 kN/m³), while spheres rained with
+#                          their full friction settle loose (porosity 0.46); a lower friction while
+#                          they settle lets them slide into a denser packing, the usual DE way to
+#                          reach a placement density. The footing cases rain their sand the same way.
+#
+# Calibration (session 8). The paper's 41° is the target; the raining friction is the parameter
+# (η_r stays 0.1, shared with the pullout sand's choice). Swept on the CI variant (seed 1): raining
+# friction 0°, 2.5°, 5°, 10° and 20° gave porosity 0.386, 0.406, 0.419, 0.432 and 0.449 and peaks
+# 47.4°, 43.4°, 41.4°, 41.1° and 37.1° (the material's 34.2°: 37.7°, session 7; frictionless raining needed 1.93 M
+# deposition steps against 0.21 M at 5°: the spheres rattle for long before they rest, too slow for
+# this case). 5° was then run here, the full case (`fedem-run cases/direct_shear_footing_sand.yaml
+# --threads 1`, OMP_WAIT_POLICY=passive, one core of the 2-core machine, a helper's benchmarks on the
+# other): 875 s CPU, 25 min 35 s wall; 17,817 spheres deposited in 417,281 DE steps (porosity 0.411);
+# consolidation 49,200 steps, shear 58,177 steps (0.5 s). All stages converged.
+# Measured result: mobilised friction angle 24.2° at 2 mm, 35.9° at 5 mm, 40.5° at 10 mm, 38.6° at
+# 15 mm, 36.5° at 20 mm; peak 40.7° at 9.6 mm, then softening, as a dense sand. The paper's 41° is
+# met within 0.3°. Only this one value was run at full size: 5° is the CI sweep's pick, confirmed
+# here, not a fit of the full case.
+#
+# Before (session 7, the material's friction while raining): porosity 0.460, 1069 s CPU, peak
+# 33.2° at 13.7 mm (16.9°, 26.0°, 31.3°, 32.7°, 32.2° at 2, 5, 10, 15, 20 mm). Session 6 (before the
+# frame plates) stopped on a DE instability at 18.7 mm: "a contact overlap reached 99.7 % of the
+# smaller radius" with Δt well under its bound.
 run:
   local_damping: 0.2             # Table 2
 materials:
@@ -76,7 +90,7 @@ sample:
     mean_radius: 5.1e-3
     radius_spread: 1.0e-3
     seed: 1
-    deposit: {layers: 8, layer_thickness: 0.025}
+    deposit: {layers: 8, layer_thickness: 0.025, friction_angle: 5}  # raining friction: header
 walls:
   - {name: floor, point: [0.15, 0.15, 0], normal: [0, 0, 1]}
   - {name: lower_x_min, point: [0, 0.15, 0.05], normal: [1, 0, 0], axis: [0, 0, 1], half_u: 0.05}

@@ -47,6 +47,11 @@
 #                          not a state of rest. A stage past failure plunges at the speed cap.
 #   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
 #                          control (§4.1 "stress control mechanism").
+#   raining friction 5°    sample.generate.deposit.friction_angle: the sand is rained and settles
+#                          with tan 5° between the spheres and is loaded with Table 2's 0.68, the
+#                          placement calibrated so that the direct shear test of this sand gives
+#                          the paper's 41° (cases/direct_shear_footing_sand.yaml: 40.7°; rained with
+#                          the full friction the bed was loose, porosity 0.46, and peaked at 33.2°).
 #   footing block          walls[].thickness 0.05 m: the footing is a rigid block (its height is
 #                          not given; 0.05 m is 2/3 B and deeper than the largest sphere), so the
 #                          sand beside it meets its side faces. A plate of no thickness let a
@@ -90,7 +95,7 @@ sample:
     mean_radius: 5.1e-3            # diameters 10.2 mm (20 × D50), std 2.0 mm
     radius_spread: 1.0e-3
     seed: 6
-    deposit: {layers: 36, layer_thickness: 0.025, cloud_solid_fraction: 0.4, level: true}
+    deposit: {layers: 36, layer_thickness: 0.025, friction_angle: 5, cloud_solid_fraction: 0.4, level: true}  # raining friction: header
 walls:
   - {name: floor, point: [0.55, 0.040909, 0], normal: [0, 0, 1]}
   - {name: x_min, point: [0, 0.040909, 0.45], normal: [1, 0, 0]}

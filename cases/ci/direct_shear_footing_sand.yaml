@@ -35,6 +35,9 @@
 #                          the upper half is pushed by its trailing wall.
 #   shear speed 0.02 m/s   inertial number I ≈ 5e-4 for a ~10 d shear band (quasi-static, < 1e-3).
 #   top wall max_speed     0.5 m/s so it closes the ~0.1 m above the deposited bed in 0.2 s.
+#   raining friction 5°    sample.generate.deposit.friction_angle: rained and settled with tan 5°
+#                          between the spheres, tested with Table 2's 0.68: the calibrated
+#                          parameter (cases/direct_shear_footing_sand.yaml: 40.7° in the full box).
 #
 # Measured: see the note at the end of this file.
 run:
@@ -61,7 +64,7 @@ sample:
     mean_radius: 5.1e-3
     radius_spread: 1.0e-3
     seed: 1
-    deposit: {layers: 4, layer_thickness: 0.025}
+    deposit: {layers: 4, layer_thickness: 0.025, friction_angle: 5}  # raining friction: header
 walls:
   - {name: floor, point: [0.075, 0.075, 0], normal: [0, 0, 1]}
   - {name: lower_x_min, point: [0, 0.075, 0.025], normal: [1, 0, 0], axis: [0, 0, 1], half_u: 0.025}
@@ -144,3 +147,8 @@ references:
 #   of the seed-to-seed scatter (2.6° between seeds 1 and 2), so one run per value does not
 #   calibrate η_r; η_r stays 0.1, the value the footing cases use. A calibration would need
 #   several seeds per value (and the footing cases' references remade with the chosen value).
+# Session 8, rained with tan 5° (the calibration, in the full case's header; same build for the
+# sweep, one core, load ~2): 2238 spheres, porosity 0.419, deposited in 207,816 DE steps,
+# consolidation 22,800, shear 55,356; 47.7 s CPU. Peak 41.4° at 8.3 mm (31.6°, 40.3°, 39.7° at 2,
+# 5, 10 mm). Seed 2: porosity 0.421, peak 41.5° at 9.1 mm. The paper's 41° ± 2° holds for both
+# (paper_statements_test.cpp no longer registers it as a known miss). The reference was remade.

@@ -37,6 +37,7 @@
 # cloud to fit under the cap).
 #
 # footing block: walls[].thickness 0.05 m, as the full case (reasons there).
+# raining friction: sample.generate.deposit.friction_angle 5°, as the full case (reasons there).
 #
 # Increments: 15, 30 and 45 kPa, each held 0.6 s of simulated time (stages[].duration, about
 # 41,000 steps), not to a convergence test (cases/footing_N1.yaml says why). The pressures stay
@@ -90,7 +91,7 @@ sample:
     mean_radius: 7.65e-3
     radius_spread: 1.5e-3
     seed: 6
-    deposit: {layers: 6, layer_thickness: 0.025, cloud_solid_fraction: 0.4, level: true}
+    deposit: {layers: 6, layer_thickness: 0.025, friction_angle: 5, cloud_solid_fraction: 0.4, level: true}  # raining friction: header
 walls:
   - {name: floor, point: [0.15, 0.027273, 0], normal: [0, 0, 1]}
   - {name: x_min, point: [0, 0.027273, 0.1], normal: [1, 0, 0]}
