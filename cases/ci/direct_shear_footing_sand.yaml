@@ -116,7 +116,8 @@ references:
   # the difference over the reference's largest value). Tolerance 0.10 from the scatter between
   # samples: seed 2 against seed 1, shear stage only, rms_rel 0.076, max_rel 0.116 (peaks 34.8°
   # and 37.5°; 0.074 with the consolidation records in), same build; only one other seed was run,
-  # so this is a thin estimate of the scatter.
+  # so this is a thin estimate of the scatter. Session 8 (rained with tan 5°): seed 2 against seed 1
+  # rms_rel 0.060, max_rel 0.126; the tolerance stays 0.10.
   - {name: ci_reference, file: reference/direct_shear_footing_sand.csv, x: shear_displacement,
      y: shear_friction_angle, tolerance: 0.10, tolerance_measure: rms_rel, from_stage: shear}
 #

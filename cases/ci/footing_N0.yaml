@@ -67,6 +67,12 @@
 # near failure no tolerance bounds the scatter; 0.15 is that of the reinforced cases (13 %). 0.15
 # lies above that scatter for the reinforced cases, so only a change larger than a change of
 # sample fails.
+# Session 8 (the sand rained with tan 5°, the footing a 0.05 m block; same build, seeds 6 and 7):
+# N = 0 2.12 / 4.25 mm against 7.92 / 10.99 mm at 15 / 30 kPa, N = 1 3.52 / 4.92 against
+# 5.02 / 6.62, N = 2 12.25 / 14.12 against 11.92 / 13.43: max_rel 1.58, 0.344 and 0.049 (the
+# seed-7 runs scored against the seed-6 references).
+# For N = 0 the other sample's scatter, 1.58, is ten times the tolerance: 0.15 checks that this
+# build reproduces its own sample (bitwise, so error 0), not that another sample is equivalent.
 run:
   local_damping: 0.2             # Table 2
 materials:

@@ -60,7 +60,7 @@
 # Reference and tolerance: cases/ci/reference/footing_N1.csv is this case's own run (its header
 # says which), footing_settlement at the stage ends against the stage index (the stage, not the
 # measured pressure, is the x: a stage past failure would not hold its pressure). Tolerance
-# max_rel 0.35 (0.15 until session 7, see below). Why: runs are bitwise reproducible with one build (1 and 2 threads give the same
+# max_rel 0.45 (0.15 until session 7, 0.35 until session 8, see below). Why: runs are bitwise reproducible with one build (1 and 2 threads give the same
 # bits: measured on the N = 0 case); another compiler or CPU changes round-off and a granular
 # trajectory then drifts to an equivalent but different arrangement, whose scatter is measured by
 # another sample (seed 7 instead of 6, same case): largest stage-end difference 1.6 mm at 30 kPa,
@@ -72,6 +72,11 @@
 # 2.85 and 3.98 mm, 0.27 of the reference's largest settlement in both. With n = 10 it was larger
 # still (N = 1 7.85 / 9.12 against 9.40 / 13.79 mm: 0.51). Tolerance therefore 0.35, 1.3 times the
 # measured scatter (two samples: a thin estimate), as for the pullout cases.
+# Session 8 (the sand rained with tan 5°, the footing a 0.05 m block; same build, seeds 6 and 7):
+# N = 0 2.12 / 4.25 mm against 7.92 / 10.99 mm at 15 / 30 kPa, N = 1 3.52 / 4.92 against
+# 5.02 / 6.62, N = 2 12.25 / 14.12 against 11.92 / 13.43: max_rel 1.58, 0.344 and 0.049 (the
+# seed-7 runs scored against the seed-6 references).
+# Tolerance therefore 0.45 for N = 1, 1.3 times its measured 0.344 (the rule above).
 run:
   local_damping: 0.2             # Table 2
 materials:
@@ -150,4 +155,4 @@ outputs:
     - {name: centre_column, point: [0.15, 0.027273, 0.15], direction: [0, 0, -1], size: 0.015, width: 0.05, count: 8}
 references:
   - {name: ci_reference, file: reference/footing_N1.csv, x: stage, y: footing_settlement,
-     tolerance: 0.35, tolerance_measure: max_rel, model_points: stage_ends}
+     tolerance: 0.45, tolerance_measure: max_rel, model_points: stage_ends}

@@ -76,6 +76,11 @@
 # 2.85 and 3.98 mm, 0.27 of the reference's largest settlement in both. With n = 10 it was larger
 # still (N = 1 7.85 / 9.12 against 9.40 / 13.79 mm: 0.51). Tolerance therefore 0.35, 1.3 times the
 # measured scatter (two samples: a thin estimate), as for the pullout cases.
+# Session 8 (the sand rained with tan 5°, the footing a 0.05 m block; same build, seeds 6 and 7):
+# N = 0 2.12 / 4.25 mm against 7.92 / 10.99 mm at 15 / 30 kPa, N = 1 3.52 / 4.92 against
+# 5.02 / 6.62, N = 2 12.25 / 14.12 against 11.92 / 13.43: max_rel 1.58, 0.344 and 0.049 (the
+# seed-7 runs scored against the seed-6 references).
+# The tolerance stays 0.35: above both measured scatters of N = 2 (0.27 in session 7, 0.049 now).
 run:
   local_damping: 0.2             # Table 2
 materials:

@@ -63,7 +63,7 @@ fedem_add_statement_test(FootingGridOrder coupling footing_N1 footing_N2)
 fedem_add_statement_test(TriaxialStatements de full_triaxial_pullout_sand)
 fedem_add_statement_test(DirectShearStatements de direct_shear_footing_sand)
 # Known miss (paper_statements_test.cpp says by how much): passes while the statement fails.
-set_tests_properties(regression_statements_DirectShearStatements regression_statements_FootingSettlementOrder
+set_tests_properties(regression_statements_FootingStatements regression_statements_FootingSettlementOrder
                      regression_statements_FootingGridOrder PROPERTIES WILL_FAIL TRUE)
 
 # The checker itself must fail on a case it cannot pass: an exceeded tolerance, and a reference

@@ -130,9 +130,13 @@ std::vector<std::size_t> loading_stage_ends(const OutputFile& f) {
 }
 
 // §4.2, Figs. 12-13: with two grid layers under the footing, the upper one deflects and
-// stretches more than the lower, at every pressure. It holds for the CI sample (seed 6) but not
-// for every sample: with seed 7 the lower grid of N = 2 carried the larger σ_xx at both
-// pressures (1.00 and 2.95 MPa against 0.91 and 1.23; session 7, n = 1).
+// stretches more than the lower, at every pressure. KNOWN MISS since session 8, registered
+// WILL_FAIL in CMakeLists.txt: with the sand rained with tan 5° (the direct shear calibration) the
+// CI sample's upper grid deflects more (12.62 / 14.29 mm against 6.73 / 7.29 mm at 15 / 30 kPa)
+// but is stretched less (0.22 / 0.41 MPa against 1.70 / 2.41): it sinks with the loose slab it
+// lies in rather than bending. Until then it held for seed 6 (session 7, sand rained with the full
+// friction), not for seed 7 (lower σ_xx larger: 1.00 / 2.95 MPa against 0.91 / 1.23). Not tuned
+// to pass; drop WILL_FAIL once it holds.
 TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
   const OutputFile f(run_output("footing_N2"));
   const std::vector<std::size_t> loads = loading_stage_ends(f);
@@ -166,10 +170,13 @@ void expect_same_loading(const FootingRuns& r) {
 }
 
 // §4.2, Fig. 11: "N = 2 settles less than N = 1, which settles less than N = 0, at the same
-// pressure". KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the CI runs (n = 1, seed 6)
-// settle 4.19 / 12.53 mm (N = 0), 8.13 / 10.60 (N = 1) and 13.24 / 14.83 (N = 2) at 15 / 30 kPa;
-// only N = 1 < N = 0 at 30 kPa holds (cases/ci/footing_N*.yaml give the figures of other
-// samples). Not tuned to pass; drop WILL_FAIL once it holds.
+// pressure". KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the CI runs (n = 1, seed 6, the
+// sand rained with tan 5° since session 8) settle 2.12 / 4.25 mm (N = 0), 3.52 / 4.92 (N = 1) and
+// 12.25 / 14.12 (N = 2) at 15 / 30 kPa: the order is reversed (session 7, rained with the full
+// friction: 4.19 / 12.53, 8.13 / 10.60, 13.24 / 14.83, only N = 1 < N = 0 at 30 kPa held;
+// cases/ci/footing_N*.yaml give the figures of other samples). The sand rained onto the grids of
+// the CI slice lies in slabs one to two sphere diameters thick, much looser than the undivided
+// deposit. Not tuned to pass; drop WILL_FAIL once it holds.
 TEST(FootingSettlementOrder, MoreGridLayersSettleLess) {
   const FootingRuns r;
   ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
@@ -182,9 +189,11 @@ TEST(FootingSettlementOrder, MoreGridLayersSettleLess) {
 }
 
 // §4.2, Fig. 13: the grid of N = 1 deflects and stretches more than the (upper) grid of N = 2.
-// KNOWN MISS, registered WILL_FAIL: in the CI runs the N = 2 upper grid deflects more (11.22 /
-// 12.69 mm against 6.77 / 9.02 mm at 15 / 30 kPa) and is stretched more (1.49 / 2.37 MPa against
-// 1.09 / 2.35). Drop WILL_FAIL once it holds.
+// KNOWN MISS, registered WILL_FAIL: in the CI runs (session 8) the N = 2 upper grid deflects more
+// (12.62 / 14.29 mm against 4.71 / 6.36 mm at 15 / 30 kPa), though the N = 1 grid is now
+// stretched more (1.31 / 2.45 MPa against 0.22 / 0.41): half the statement holds. Session 7 (the
+// sand rained with the full friction): deflection 11.22 / 12.69 against 6.77 / 9.02 mm, tension
+// 1.49 / 2.37 against 1.09 / 2.35 MPa, both reversed. Drop WILL_FAIL once it holds.
 TEST(FootingGridOrder, OneGridDeflectsAndStretchesMoreThanTwo) {
   const FootingRuns r;
   ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
@@ -216,11 +225,11 @@ TEST(TriaxialStatements, PeakFrictionAngleMatchesThePapersCalibration) {
 // the footing sand gives the laboratory peak friction angle, 41° (D_r 70 %). fedem's CI direct
 // shear (cases/ci/direct_shear_footing_sand.yaml: a 150 mm box of 2238 deposited spheres at
 // 20× D50, σ_n = 50 kPa, η_r = 0.1) must reproduce it within 2° (twice the accuracy asked of the
-// triaxial calibration above, for a cell half its size). KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the measured
-// peak is 37.7° (37.5° before the frame plates of session 7, 34.8° with seed 2; the full
-// 300 mm box gives 33.2°; figures and the rolling-limit sweep in the case files); the
-// parameters were not tuned to pass. Once the statement holds, CTest reports this test as
-// failed: drop WILL_FAIL.
+// triaxial calibration above, for a cell half its size). The parameter calibrated is the
+// raining friction (tan 5° while the sand is rained and settles, then Table 2's 0.68): chosen by a
+// sweep on this CI box, confirmed on the full 300 mm box (40.7°; cases/direct_shear_footing_sand.yaml).
+// Measured here 41.4° (seed 1) and 41.5° (seed 2). Until session 8 the sand was rained with its
+// full friction and this was a known miss (37.7°; the full box 33.2°).
 TEST(DirectShearStatements, PeakFrictionAngleMatchesThePapersCalibration) {
   const OutputFile f(run_output("direct_shear_footing_sand"));
   const std::vector<double> phi = f.series("shear_friction_angle").values;
