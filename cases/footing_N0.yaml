@@ -71,6 +71,8 @@
 # about 2.4 h and the 7.5 s of stages (773,000 steps: 6.2e10) about 2.6 h. A linear
 # extrapolation: not measured at this size (larger neighbour lists and caches may cost more);
 # 2 threads halve it at best.
+# Session 8: raining with tan 5° lengthens the deposition (the full direct shear: 417,281 steps
+# against 333,533 with the full friction, +25 %); the estimate above predates it.
 run:
   local_damping: 0.2             # Table 2
 materials:

@@ -83,6 +83,8 @@
 # (49.9 s CPU, 126 elements) and cases/ci/footing_N0.yaml (20.7 s) over 145,640 coupled steps:
 # 1.6 µs, so 567 elements add about 0.2 h. A linear extrapolation, not measured at this size;
 # 2 threads halve it at best.
+# Session 8: raining with tan 5° lengthens the deposition (the full direct shear: 417,281 steps
+# against 333,533 with the full friction, +25 %); the estimate above predates it.
 run:
   local_damping: 0.2             # Table 2
 materials:

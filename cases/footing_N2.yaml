@@ -83,6 +83,8 @@
 # 68.6 s CPU with 252 elements, cases/ci/footing_N1.yaml 49.9 s with 126, cases/ci/footing_N0.yaml
 # 20.7 s without: 1.3-1.6 µs), so 1134 elements add about 0.4 h. A linear extrapolation, not
 # measured at this size; 2 threads halve it at best.
+# Session 8: raining with tan 5° lengthens the deposition (the full direct shear: 417,281 steps
+# against 333,533 with the full friction, +25 %); the estimate above predates it.
 run:
   local_damping: 0.2             # Table 2
 materials:
