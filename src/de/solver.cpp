@@ -115,9 +115,7 @@ std::string largest_overlap_site(const ParticleSet& p, const std::vector<Wall>& 
 }  // namespace
 
 Solver::Solver(SolverSettings settings) : settings_(std::move(settings)) {
-#if FEDEM_PAIR_AVX2
-  wide_lanes_ = __builtin_cpu_supports("avx2");
-#endif
+  kernel_isa_ = static_cast<int>(best_kernel_isa());
 }
 
 Index Solver::add_wall(const Wall& w) {
@@ -319,12 +317,7 @@ void Solver::compute_pair_forces() {
 #else
     const auto [lo, hi] = balanced_rows(first, n, 0, 1);
 #endif
-#if FEDEM_PAIR_AVX2
-    if (wide_lanes_) pair_entries_avx2<R>(s.pair, first[lo], first[hi], s.dt, max_ratio, touching);
-    else pair_entries_portable<R>(s.pair, first[lo], first[hi], s.dt, max_ratio, touching);
-#else
-    pair_entries_portable<R>(s.pair, first[lo], first[hi], s.dt, max_ratio, touching);
-#endif
+    pair_entries_for<R>(KernelIsa(kernel_isa_), s.pair, first[lo], first[hi], s.dt, max_ratio, touching);
   }
   stats_.max_overlap_ratio = max_ratio;
   stats_.pair_contacts = touching;
@@ -402,12 +395,7 @@ void Solver::integrate_all() {
     StepTotals t;
     t.max_travel2 = max_travel2;
     t.max_step_ratio = max_step_ratio;
-#if FEDEM_PAIR_AVX2
-    if (wide_lanes_) integrate_range_avx2<Gather>(s, lo, hi, t);
-    else integrate_range_portable<Gather>(s, lo, hi, t);
-#else
-    integrate_range_portable<Gather>(s, lo, hi, t);
-#endif
+    integrate_range_for<Gather>(KernelIsa(kernel_isa_), s, lo, hi, t);
     max_travel2 = t.max_travel2;
     max_step_ratio = t.max_step_ratio;
     bad = t.bad;
@@ -489,12 +477,7 @@ void Solver::fused_step() {
 #endif
     StepTotals mine;
     const auto [lo, hi, own_from] = share(t, nt);
-#if FEDEM_PAIR_AVX2
-    if (wide_lanes_) fused_rows_avx2<R, Finite>(s, lo, hi, own_from, mine);
-    else fused_rows_portable<R, Finite>(s, lo, hi, own_from, mine);
-#else
-    fused_rows_portable<R, Finite>(s, lo, hi, own_from, mine);
-#endif
+    fused_rows_for<R, Finite>(KernelIsa(kernel_isa_), s, lo, hi, own_from, mine);
     if (nt > 1) {
       // The particles every thread left, [lo_u, own_from_u) for u = 1 .. nt − 1 one after the
       // other, shared out evenly: all contacts are computed now.
@@ -510,14 +493,7 @@ void Solver::fused_step() {
       for (int u = 1; u < nt; ++u) {
         const auto r = share(u, nt);
         const std::size_t a = std::max(from, offset), b = std::min(to, offset + (r[2] - r[0]));
-        if (a < b) {
-#if FEDEM_PAIR_AVX2
-          if (wide_lanes_) integrate_range_avx2<true>(s, r[0] + (a - offset), r[0] + (b - offset), mine);
-          else integrate_range_portable<true>(s, r[0] + (a - offset), r[0] + (b - offset), mine);
-#else
-          integrate_range_portable<true>(s, r[0] + (a - offset), r[0] + (b - offset), mine);
-#endif
-        }
+        if (a < b) integrate_range_for<true>(KernelIsa(kernel_isa_), s, r[0] + (a - offset), r[0] + (b - offset), mine);
         offset += r[2] - r[0];
       }
     }

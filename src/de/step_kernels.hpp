@@ -703,9 +703,12 @@ template <Rolling R, bool Finite, int W>
   queue.finish(s.integrate, t);
 }
 
-// The kernels compiled with the build's instructions, and (x86-64) with AVX2 instructions,
-// four lanes, for CPUs that have them: bitwise the same results (the same IEEE operations lane
-// by lane, and no FMA: the target "avx2" alone does not enable FMA contraction).
+// The kernels compiled with the build's instructions, and (x86-64) in two wide forms of four
+// lanes for CPUs that have them: AVX2, and AVX2 with AVX-512VL, whose 32 vector registers (the
+// law's long expressions spill out of AVX2's 16) it uses for the same 256-bit operations.
+// Bitwise the same results: the same IEEE operations lane by lane, and no FMA (the target
+// "avx2" alone does not enable it; with "avx512f" it is available, and this file's translation
+// unit is compiled with -ffp-contract=off so that none is formed: src/de/CMakeLists.txt).
 template <Rolling R>
 void pair_entries_portable(const PairArrays& s, Index c0, Index c1, double dt, double& max_ratio, Index& touching) {
   pair_entries<R, kPortableLanes>(s, c0, c1, dt, max_ratio, touching);
@@ -719,22 +722,68 @@ void fused_rows_portable(const StepArrays& s, std::size_t lo, std::size_t hi, st
   fused_rows<R, Finite, kPortableLanes>(s, lo, hi, own_from, t);
 }
 #if FEDEM_PAIR_AVX2
+#define FEDEM_WIDE_KERNELS(SUFFIX, TARGET)                                                                          \
+  template <Rolling R>                                                                                          \
+  __attribute__((target(TARGET))) void pair_entries_##SUFFIX(const PairArrays& s, Index c0, Index c1, double dt, \
+                                                             double& max_ratio, Index& touching) {              \
+    pair_entries<R, 4>(s, c0, c1, dt, max_ratio, touching);                                                     \
+  }                                                                                                             \
+  template <bool Gather>                                                                                        \
+  __attribute__((target(TARGET))) void integrate_range_##SUFFIX(const StepArrays& s, std::size_t lo,            \
+                                                                std::size_t hi, StepTotals& t) {                \
+    integrate_range<4, Gather>(s, lo, hi, t);                                                                   \
+  }                                                                                                             \
+  template <Rolling R, bool Finite>                                                                             \
+  __attribute__((target(TARGET))) void fused_rows_##SUFFIX(const StepArrays& s, std::size_t lo, std::size_t hi, \
+                                                           std::size_t own_from, StepTotals& t) {               \
+    fused_rows<R, Finite, 4>(s, lo, hi, own_from, t);                                                           \
+  }
+FEDEM_WIDE_KERNELS(avx2, "avx2")
+FEDEM_WIDE_KERNELS(avx512, "avx2,avx512f,avx512vl")
+#undef FEDEM_WIDE_KERNELS
+#endif
+
+/// Which form of the kernels the CPU runs (chosen once by the solver).
+enum class KernelIsa { kPortable, kAvx2, kAvx512 };
+
+inline KernelIsa best_kernel_isa() {
+#if FEDEM_PAIR_AVX2
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return KernelIsa::kAvx512;
+  if (__builtin_cpu_supports("avx2")) return KernelIsa::kAvx2;
+#endif
+  return KernelIsa::kPortable;
+}
+
+/// The kernels in the form `isa` names.
 template <Rolling R>
-__attribute__((target("avx2"))) void pair_entries_avx2(const PairArrays& s, Index c0, Index c1, double dt,
-                                                       double& max_ratio, Index& touching) {
-  pair_entries<R, 4>(s, c0, c1, dt, max_ratio, touching);
+void pair_entries_for(KernelIsa isa, const PairArrays& s, Index c0, Index c1, double dt, double& max_ratio,
+                      Index& touching) {
+#if FEDEM_PAIR_AVX2
+  if (isa == KernelIsa::kAvx512) return pair_entries_avx512<R>(s, c0, c1, dt, max_ratio, touching);
+  if (isa == KernelIsa::kAvx2) return pair_entries_avx2<R>(s, c0, c1, dt, max_ratio, touching);
+#endif
+  (void)isa;
+  pair_entries_portable<R>(s, c0, c1, dt, max_ratio, touching);
 }
 template <bool Gather>
-__attribute__((target("avx2"))) void integrate_range_avx2(const StepArrays& s, std::size_t lo, std::size_t hi,
-                                                          StepTotals& t) {
-  integrate_range<4, Gather>(s, lo, hi, t);
+void integrate_range_for(KernelIsa isa, const StepArrays& s, std::size_t lo, std::size_t hi, StepTotals& t) {
+#if FEDEM_PAIR_AVX2
+  if (isa == KernelIsa::kAvx512) return integrate_range_avx512<Gather>(s, lo, hi, t);
+  if (isa == KernelIsa::kAvx2) return integrate_range_avx2<Gather>(s, lo, hi, t);
+#endif
+  (void)isa;
+  integrate_range_portable<Gather>(s, lo, hi, t);
 }
 template <Rolling R, bool Finite>
-__attribute__((target("avx2"))) void fused_rows_avx2(const StepArrays& s, std::size_t lo, std::size_t hi,
-                                                     std::size_t own_from, StepTotals& t) {
-  fused_rows<R, Finite, 4>(s, lo, hi, own_from, t);
-}
+void fused_rows_for(KernelIsa isa, const StepArrays& s, std::size_t lo, std::size_t hi, std::size_t own_from,
+                    StepTotals& t) {
+#if FEDEM_PAIR_AVX2
+  if (isa == KernelIsa::kAvx512) return fused_rows_avx512<R, Finite>(s, lo, hi, own_from, t);
+  if (isa == KernelIsa::kAvx2) return fused_rows_avx2<R, Finite>(s, lo, hi, own_from, t);
 #endif
+  (void)isa;
+  fused_rows_portable<R, Finite>(s, lo, hi, own_from, t);
+}
 
 /// Particles [lo, hi) of thread t of nt: contiguous, equal shares.
 inline std::pair<std::size_t, std::size_t> particle_share(Index n, int t, int nt) {

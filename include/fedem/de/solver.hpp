@@ -155,7 +155,7 @@ class Solver {
   bool initialized_ = false;
   bool rolling_ = false;
   bool finite_walls_ = false;  // some wall has a finite extent (settled in initialize)
-  bool wide_lanes_ = false;    // the CPU runs the pair kernel's AVX2 form (same results)
+  int kernel_isa_ = 0;  // detail::KernelIsa: the kernels' form the CPU runs (same results)
   bool needs_rebuild_ = true;
   double skin_ = 0.0;
   double dt_ = 0.0;
