@@ -236,6 +236,9 @@ void Solver::update_contact_parameters() {
     wall_params_[k] = make_contact_parameters(mats[p.material[i]].young_modulus, r, mats[wm].young_modulus, r,
                                               pp.stiffness_ratio, pp.friction, pp.rolling_stiffness, pp.rolling_limit);
   }
+  // A touching contact's K_N is its parameters' (the pair kernel sets it as the contact begins).
+  for (std::size_t k = 0; k < pair_params_.size(); ++k)
+    if (pairs_.normal_stiffness[k] != 0.0) pairs_.normal_stiffness[k] = pair_params_[k].kn;
   params_revision_ = mats.revision();
 }
 

@@ -148,13 +148,35 @@ struct PairArrays {
   double* stiffness;
 };
 
-/// The pair contacts k[0..W) (touching), one per lane: geometry, law, outputs. Lane for lane the
-/// operations of the scalar form (contact point at the middle of the overlap, arms from the
-/// centres, moment of the force about each centre), so results are bitwise the scalar ones.
-/// All inputs are gathered before any output is written, so a lane may repeat another's contact.
+/// Contacts per block of the pair kernel's touching screen.
+constexpr Index kPairBlock = 256;
+
+/// What the screen of a block found for its touching contacts, slot q for active[q] (a
+/// structure of arrays, so that the law loads W slots whole): the branch vector x_A − x_B [m],
+/// its squared length, the radii. The slots past the last are copies of it (the short last
+/// group of the law repeats its last contact).
+struct PairScreen {
+  static constexpr int kPad = 8;  // the widest pack
+  double dx[kPairBlock + kPad], dy[kPairBlock + kPad], dz[kPairBlock + kPad], dist2[kPairBlock + kPad];
+  double ri[kPairBlock + kPad], rj[kPairBlock + kPad];
+};
+
+/// The W doubles at p as a pack.
+template <class D>
+[[gnu::always_inline]] inline D load_pack(const double* p) {
+  D r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+
+/// The pair contacts k[0..W) (touching), one per lane, whose screen results are the slots
+/// q .. q + W of `screen`: geometry, law, outputs. Lane for lane the operations of the scalar
+/// form (contact point at the middle of the overlap, arms from the centres, moment of the
+/// force about each centre), so results are bitwise the scalar ones. All inputs are gathered
+/// before any output is written, so a lane may repeat another's contact.
 template <Rolling R, int W>
-[[gnu::always_inline]] inline void pair_contacts_lanes(const PairArrays& s, const Index* k, double dt_scalar,
-                                                       typename lanes::Pack<W>::D& max_ratio) {
+[[gnu::always_inline]] inline void pair_contacts_lanes(const PairArrays& s, const Index* k, const PairScreen& screen,
+                                                       Index q, double dt_scalar, typename lanes::Pack<W>::D& max_ratio) {
   using D = typename lanes::Pack<W>::D;
   using lanes::V3;
   constexpr auto lane = std::make_index_sequence<W>{};
@@ -164,10 +186,10 @@ template <Rolling R, int W>
     i[l] = static_cast<std::size_t>(s.a[c[l]]);
     j[l] = static_cast<std::size_t>(s.b[c[l]]);
   }
-  const V3<D> xi = gather3<D>(s.position, i, lane), xj = gather3<D>(s.position, j, lane);
+  const auto slot = static_cast<std::size_t>(q);
   const V3<D> vi = gather3<D>(s.velocity, i, lane), vj = gather3<D>(s.velocity, j, lane);
   const V3<D> wa = gather3<D>(s.spin, i, lane), wb = gather3<D>(s.spin, j, lane);
-  const D ri = gather<D>(s.radius, i, lane), rj = gather<D>(s.radius, j, lane);
+  const D ri = load_pack<D>(screen.ri + slot), rj = load_pack<D>(screen.rj + slot);
   const ContactParametersLanes<D> cp{gather<D>(s.params, &ContactParameters::kn, c, lane),
                                      gather<D>(s.params, &ContactParameters::kt, c, lane),
                                      gather<D>(s.params, &ContactParameters::friction, c, lane),
@@ -178,8 +200,8 @@ template <Rolling R, int W>
   if constexpr (R == Rolling::kOn) h.rolling_angle = gather3<D>(s.history, &ContactHistory::rolling_angle, c, lane);
   h.normal = gather3<D>(s.history, &ContactHistory::normal, c, lane);
   const D dt = D{} + dt_scalar;
-  const V3<D> d = xi - xj;
-  const D dist2 = lanes::squared_norm(d);
+  const V3<D> d{load_pack<D>(screen.dx + slot), load_pack<D>(screen.dy + slot), load_pack<D>(screen.dz + slot)};
+  const D dist2 = load_pack<D>(screen.dist2 + slot);  // lanes::squared_norm(d), from the screen
   const D reach = ri + rj;
   // dist > 0: coincident centres would give overlap = r_i + r_j, far past the instability
   // threshold; the guard keeps that case finite so it reports instead of making NaNs.
@@ -206,19 +228,18 @@ template <Rolling R, int W>
   scatter3<D>(s.force, c, f, lane);
   scatter3<D>(s.torque_a, c, ta, lane);
   scatter3<D>(s.torque_b, c, tb, lane);
-  for (int l = 0; l < W; ++l) s.stiffness[c[l]] = cp.kn[l];
 }
 
 /// The touching pair contacts active[0..m), W at a time (a short last group repeats its last
 /// contact); max_ratio takes the largest overlap / min(r_A, r_B).
 template <Rolling R, int W>
-[[gnu::always_inline]] inline void pair_chunk(const PairArrays& s, const Index* active, Index m, double dt,
-                                              double& max_ratio) {
+[[gnu::always_inline]] inline void pair_chunk(const PairArrays& s, const Index* active, const PairScreen& screen,
+                                              Index m, double dt, double& max_ratio) {
   typename lanes::Pack<W>::D ratio{};
   for (Index q = 0; q < m; q += W) {
     Index k[W];
     for (int l = 0; l < W; ++l) k[l] = active[std::min(q + l, m - 1)];
-    pair_contacts_lanes<R, W>(s, k, dt, ratio);
+    pair_contacts_lanes<R, W>(s, k, screen, q, dt, ratio);
   }
   for (int l = 0; l < W; ++l) max_ratio = std::max(max_ratio, ratio[l]);
 }
@@ -503,9 +524,6 @@ struct GatherArrays {
   s.torque[i] = t;
 }
 
-/// Contacts per block of the pair kernel's touching screen.
-constexpr Index kPairBlock = 256;
-
 /// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened for touching
 /// (branch-free), the ones that stopped touching cleared, the touching ones run through the
 /// law W at a time. Returns how many touch; they are active[0..m), in contact order.
@@ -517,8 +535,9 @@ constexpr Index kPairBlock = 256;
 template <Rolling R, int W, bool Prefetch = false>
 [[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
                                                Index* active, const PairSum* sums = nullptr) {
-  Index ended[kPairBlock];
-  Index m = 0, e = 0;
+  Index ended[kPairBlock], began[kPairBlock];
+  PairScreen screen;
+  Index m = 0, e = 0, g = 0;
   for (Index c = b0; c < b1; ++c) {
     const auto k = static_cast<std::size_t>(c);
     const auto i = static_cast<std::size_t>(s.a[k]), j = static_cast<std::size_t>(s.b[k]);
@@ -529,12 +548,45 @@ template <Rolling R, int W, bool Prefetch = false>
       __builtin_prefetch(s.velocity + j, 0);
       __builtin_prefetch(s.spin + j, 0);
     }
-    const double reach = s.radius[i] + s.radius[j];
-    const int touch = !((s.position[i] - s.position[j]).squaredNorm() >= reach * reach);
-    active[m] = c;
+    const Vec3& xi = s.position[i];
+    const Vec3& xj = s.position[j];
+    const double ri = s.radius[i], rj = s.radius[j];
+    const double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
+    const double dist2 = (dx * dx + dy * dy) + dz * dz;  // as lanes::squared_norm
+    const double reach = ri + rj;
+    const int touch = !(dist2 >= reach * reach);
+    const bool was = s.stiffness[k] != 0.0;
+    const auto q = static_cast<std::size_t>(m);
+    active[q] = c;
+    screen.dx[q] = dx;
+    screen.dy[q] = dy;
+    screen.dz[q] = dz;
+    screen.dist2[q] = dist2;
+    screen.ri[q] = ri;
+    screen.rj[q] = rj;
     m += touch;
     ended[e] = c;
-    e += (1 - touch) & static_cast<int>(s.stiffness[k] != 0.0);
+    e += (1 - touch) & static_cast<int>(was);
+    began[g] = c;
+    g += touch & static_cast<int>(!was);
+  }
+  // The law's short last group repeats the last contact: so do the slots after it.
+  if (m > 0) {
+    const auto last = static_cast<std::size_t>(m - 1);
+    for (std::size_t q = last + 1; q < last + PairScreen::kPad; ++q) {
+      screen.dx[q] = screen.dx[last];
+      screen.dy[q] = screen.dy[last];
+      screen.dz[q] = screen.dz[last];
+      screen.dist2[q] = screen.dist2[last];
+      screen.ri[q] = screen.ri[last];
+      screen.rj[q] = screen.rj[last];
+    }
+  }
+  // A contact's K_N is its parameters' while it touches (the time-step bound and the
+  // measurements read it): set as it begins (update_contact_parameters keeps it current).
+  for (Index q = 0; q < g; ++q) {
+    const auto k = static_cast<std::size_t>(began[q]);
+    s.stiffness[k] = s.params[k].kn;
   }
   // Not touching any more: the contact ends and forgets its history (the outputs of one
   // that ended earlier are already zero).
@@ -546,7 +598,7 @@ template <Rolling R, int W, bool Prefetch = false>
     s.torque_b[k].setZero();
     s.stiffness[k] = 0.0;
   }
-  if (m > 0) pair_chunk<R, W>(s, active, m, dt, max_ratio);
+  if (m > 0) pair_chunk<R, W>(s, active, screen, m, dt, max_ratio);
   return m;
 }
 
