@@ -524,19 +524,19 @@ struct GatherArrays {
   s.torque[i] = t;
 }
 
-/// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened for touching
-/// (branch-free), the ones that stopped touching cleared, the touching ones run through the
-/// law W at a time. Returns how many touch; they are active[0..m), in contact order.
+/// The screen of contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock), branch-free: the
+/// touching ones go to active[0..m) in contact order (returns m) with their geometry in
+/// `screen`; a contact that begins takes its K_N, one that stopped touching is cleared.
 /// With Prefetch (the fused step; `sums` are its running sums), what the law and the sums read
 /// of each touching contact a block later is prefetched as the contact is screened: its
 /// history and parameters (first reads: the list is longer than the caches), B's velocity,
 /// spin and running sum (B sits up to a layer of the bed ahead of A). Cache hints only: results
-/// are unchanged.
-template <Rolling R, int W, bool Prefetch = false>
-[[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
-                                               Index* active, const PairSum* sums = nullptr) {
+/// are unchanged. Not inlined: a scalar loop, with registers of its own rather than those left
+/// over by the law it would be inlined beside (which spilled its counters to the stack).
+template <bool Prefetch>
+[[gnu::noinline]] Index screen_block(const PairArrays& s, Index b0, Index b1, const PairSum* sums, Index* active,
+                                     PairScreen& screen) {
   Index ended[kPairBlock], began[kPairBlock];
-  PairScreen screen;
   Index m = 0, e = 0, g = 0;
   for (Index c = b0; c < b1; ++c) {
     const auto k = static_cast<std::size_t>(c);
@@ -598,6 +598,17 @@ template <Rolling R, int W, bool Prefetch = false>
     s.torque_b[k].setZero();
     s.stiffness[k] = 0.0;
   }
+  return m;
+}
+
+/// Contacts [b0, b1) of the pair list (b1 − b0 ≤ kPairBlock): screened (screen_block), the
+/// touching ones run through the law W at a time. Returns how many touch; they are
+/// active[0..m), in contact order.
+template <Rolling R, int W, bool Prefetch = false>
+[[gnu::always_inline]] inline Index pair_block(const PairArrays& s, Index b0, Index b1, double dt, double& max_ratio,
+                                               Index* active, const PairSum* sums = nullptr) {
+  PairScreen screen;
+  const Index m = screen_block<Prefetch>(s, b0, b1, sums, active, screen);
   if (m > 0) pair_chunk<R, W>(s, active, screen, m, dt, max_ratio);
   return m;
 }
