@@ -67,6 +67,13 @@ template <class D>
     const D hi = __builtin_shufflevector(pair(p[1]), pair(p[3]), 0, 1, 2, 3);  // x1 y1 x3 y3
     return {__builtin_shufflevector(lo, hi, 0, 4, 2, 6), __builtin_shufflevector(lo, hi, 1, 5, 3, 7),
             D{p[0][2], p[1][2], p[2][2], p[3][2]}};
+  } else if constexpr (W == 8) {
+    // Two halves of four, joined.
+    using D4 = typename lanes::Pack<4>::D;
+    const lanes::V3<D4> lo = load3<D4>(p), hi = load3<D4>(p + 4);
+    return {__builtin_shufflevector(lo.x, hi.x, 0, 1, 2, 3, 4, 5, 6, 7),
+            __builtin_shufflevector(lo.y, hi.y, 0, 1, 2, 3, 4, 5, 6, 7),
+            __builtin_shufflevector(lo.z, hi.z, 0, 1, 2, 3, 4, 5, 6, 7)};
   } else if constexpr (W == 2) {
     const D2 a = pair(p[0]), b = pair(p[1]);
     return {__builtin_shufflevector(a, b, 0, 2), __builtin_shufflevector(a, b, 1, 3), D{p[0][2], p[1][2]}};
@@ -88,7 +95,15 @@ template <class D>
   constexpr int W = sizeof(D) / sizeof(double);
   using D2 = typename lanes::Pack<2>::D;
   const auto put = [](double* q, const D2& r) { std::memcpy(q, &r, sizeof r); };
-  if constexpr (W == 4) {
+  if constexpr (W == 8) {
+    // Two halves of four.
+    using D4 = typename lanes::Pack<4>::D;
+    store3<D4>(p, {__builtin_shufflevector(v.x, v.x, 0, 1, 2, 3), __builtin_shufflevector(v.y, v.y, 0, 1, 2, 3),
+                   __builtin_shufflevector(v.z, v.z, 0, 1, 2, 3)});
+    store3<D4>(p + 4, {__builtin_shufflevector(v.x, v.x, 4, 5, 6, 7), __builtin_shufflevector(v.y, v.y, 4, 5, 6, 7),
+                       __builtin_shufflevector(v.z, v.z, 4, 5, 6, 7)});
+    return;
+  } else if constexpr (W == 4) {
     const D lo = __builtin_shufflevector(v.x, v.y, 0, 4, 2, 6);  // x0 y0 x2 y2
     const D hi = __builtin_shufflevector(v.x, v.y, 1, 5, 3, 7);  // x1 y1 x3 y3
     put(p[0], __builtin_shufflevector(lo, lo, 0, 1));
@@ -731,7 +746,8 @@ template <Rolling R, bool Finite>
 /// Particles [lo, own_from) are B of some contact of an earlier thread's rows; their update
 /// waits for the step's barrier (an earlier thread still reads their state and writes their
 /// contacts) and sums their contacts with gather_particle.
-template <Rolling R, bool Finite, int W>
+/// W lanes for the walls and the leapfrog, WP for the pair law.
+template <Rolling R, bool Finite, int W, int WP = W>
 [[gnu::always_inline]] inline void fused_rows(const StepArrays& s, std::size_t lo, std::size_t hi, std::size_t own_from,
                                               StepTotals& t) {
   const Index* const first = s.gather.first;
@@ -741,7 +757,7 @@ template <Rolling R, bool Finite, int W>
   for (Index b0 = first[lo];; b0 += kPairBlock) {
     const Index b1 = std::min(b0 + kPairBlock, first[hi]);
     if (b0 < b1) {
-      const Index m = pair_block<R, W, true>(s.pair, b0, b1, s.dt, t.max_ratio, active, s.sums);
+      const Index m = pair_block<R, WP, true>(s.pair, b0, b1, s.dt, t.max_ratio, active, s.sums);
       t.pair_touching += m;
       sum_pairs(s, active, m, own_from, hi);
     }
@@ -766,12 +782,13 @@ template <Rolling R, bool Finite, int W>
   queue.finish(s.integrate, t);
 }
 
-// The kernels compiled with the build's instructions, and (x86-64) in two wide forms of four
-// lanes for CPUs that have them: AVX2, and AVX2 with AVX-512VL, whose 32 vector registers (the
-// law's long expressions spill out of AVX2's 16) it uses for the same 256-bit operations.
-// Bitwise the same results: the same IEEE operations lane by lane, and no FMA (the target
-// "avx2" alone does not enable it; with "avx512f" it is available, and this file's translation
-// unit is compiled with -ffp-contract=off so that none is formed: src/de/CMakeLists.txt).
+// The kernels compiled with the build's instructions, and (x86-64) in two wide forms for CPUs
+// that have them: AVX2, four lanes; AVX-512 (F and VL), eight lanes for the pair law and four
+// for the rest (measured on the benchmark bed: the walls and the leapfrog gain nothing from
+// eight), with 32 vector registers, so the law's long expressions spill less. Bitwise the same
+// results: the same IEEE operations lane by lane, and no FMA (the target "avx2" alone does not
+// enable it; with "avx512f" it is available, and this file's translation unit is compiled with
+// -ffp-contract=off so that none is formed: src/de/CMakeLists.txt).
 template <Rolling R>
 void pair_entries_portable(const PairArrays& s, Index c0, Index c1, double dt, double& max_ratio, Index& touching) {
   pair_entries<R, kPortableLanes>(s, c0, c1, dt, max_ratio, touching);
@@ -785,24 +802,24 @@ void fused_rows_portable(const StepArrays& s, std::size_t lo, std::size_t hi, st
   fused_rows<R, Finite, kPortableLanes>(s, lo, hi, own_from, t);
 }
 #if FEDEM_PAIR_AVX2
-#define FEDEM_WIDE_KERNELS(SUFFIX, TARGET)                                                                          \
+#define FEDEM_WIDE_KERNELS(SUFFIX, TARGET, W, WP)                                                                      \
   template <Rolling R>                                                                                          \
   __attribute__((target(TARGET))) void pair_entries_##SUFFIX(const PairArrays& s, Index c0, Index c1, double dt, \
                                                              double& max_ratio, Index& touching) {              \
-    pair_entries<R, 4>(s, c0, c1, dt, max_ratio, touching);                                                     \
+    pair_entries<R, WP>(s, c0, c1, dt, max_ratio, touching);                                                    \
   }                                                                                                             \
   template <bool Gather>                                                                                        \
   __attribute__((target(TARGET))) void integrate_range_##SUFFIX(const StepArrays& s, std::size_t lo,            \
                                                                 std::size_t hi, StepTotals& t) {                \
-    integrate_range<4, Gather>(s, lo, hi, t);                                                                   \
+    integrate_range<W, Gather>(s, lo, hi, t);                                                                   \
   }                                                                                                             \
   template <Rolling R, bool Finite>                                                                             \
   __attribute__((target(TARGET))) void fused_rows_##SUFFIX(const StepArrays& s, std::size_t lo, std::size_t hi, \
                                                            std::size_t own_from, StepTotals& t) {               \
-    fused_rows<R, Finite, 4>(s, lo, hi, own_from, t);                                                           \
+    fused_rows<R, Finite, W, WP>(s, lo, hi, own_from, t);                                                        \
   }
-FEDEM_WIDE_KERNELS(avx2, "avx2")
-FEDEM_WIDE_KERNELS(avx512, "avx2,avx512f,avx512vl")
+FEDEM_WIDE_KERNELS(avx2, "avx2", 4, 4)
+FEDEM_WIDE_KERNELS(avx512, "avx2,avx512f,avx512vl", 4, 8)
 #undef FEDEM_WIDE_KERNELS
 #endif
 

@@ -35,6 +35,11 @@ template <class D>
     D r;
     asm("vsqrtpd %1, %0" : "=x"(r) : "x"(x));
     return r;
+  } else if constexpr (sizeof(D) == 64) {
+    // Eight lanes: only inside functions compiled for AVX-512F (target attribute).
+    D r;
+    asm("vsqrtpd %1, %0" : "=v"(r) : "v"(x));
+    return r;
   } else if constexpr (sizeof(D) % 16 == 0) {
     D r{};
     for (unsigned h = 0; h < sizeof(D) / 16; ++h) {
