@@ -141,6 +141,7 @@ void expect_bitwise_scalar(Run run) {
 
 using D2 = fedem::lanes::Pack<2>::D;
 using D4 = fedem::lanes::Pack<4>::D;
+using D8 = fedem::lanes::Pack<8>::D;
 
 template <Rolling R>
 void run2(Lanes<D2>& in) {
@@ -150,6 +151,12 @@ void run2(Lanes<D2>& in) {
 #if defined(__x86_64__) && defined(__GNUC__)
 template <Rolling R>
 __attribute__((target("avx2"))) void run4(Lanes<D4>& in) {
+  contact_law_lanes<R>(in.g, in.p, in.h, in.dt, in.force, in.moment);
+}
+// As the solver's AVX-512 kernels: this file is compiled with -ffp-contract=off as they are
+// (tests/unit/de/CMakeLists.txt), so that no FMA is formed.
+template <Rolling R>
+__attribute__((target("avx2,avx512f,avx512vl"))) void run8(Lanes<D8>& in) {
   contact_law_lanes<R>(in.g, in.p, in.h, in.dt, in.force, in.moment);
 }
 #endif
@@ -166,5 +173,12 @@ TEST(ContactLawLanes, FourAvx2LanesAreBitwiseTheScalarLaw) {
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
   expect_bitwise_scalar<Rolling::kOn, D4>(run4<Rolling::kOn>);
   expect_bitwise_scalar<Rolling::kOff, D4>(run4<Rolling::kOff>);
+}
+
+TEST(ContactLawLanes, EightAvx512LanesAreBitwiseTheScalarLaw) {
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512vl"))
+    GTEST_SKIP() << "this CPU has no AVX-512 (F and VL)";
+  expect_bitwise_scalar<Rolling::kOn, D8>(run8<Rolling::kOn>);
+  expect_bitwise_scalar<Rolling::kOff, D8>(run8<Rolling::kOff>);
 }
 #endif
