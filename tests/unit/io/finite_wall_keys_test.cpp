@@ -1,4 +1,4 @@
-// walls[].axis, .half_u, .half_v: a finite wall from a case file, its default servo area, and
+// walls[].axis, .half_u, .half_v, .thickness: a finite wall from a case file, its default servo area, and
 // the errors for a missing or out-of-plane axis (file, key path and line).
 #include <gtest/gtest.h>
 
@@ -83,4 +83,18 @@ TEST(FiniteWallKeys, ServoStripWithoutAreaIsRejected) {
   // One half-width infinite: no rectangle area to take, so a servo strip needs area.
   const std::string msg = error_of(replace(kCase, "    half_v: 0.005\n", ""));
   EXPECT_NE(msg.find("case.yaml:8: walls[0].area (default): a servo wall needs area > 0"), std::string::npos) << msg;
+}
+
+TEST(FiniteWallKeys, ThicknessMakesABlockAndNeedsAFiniteWall) {
+  EXPECT_DOUBLE_EQ(load_case_text(kCase, "case.yaml").walls[0].wall.thickness, 0.0);  // default: a plate
+  const auto c = load_case_text(replace(kCase, "    half_v: 0.005\n", "    half_v: 0.005\n    thickness: 0.004\n"), "case.yaml");
+  EXPECT_DOUBLE_EQ(c.walls[0].wall.thickness, 0.004);
+  // An unbounded wall has no side faces: refused with its path and line (thickness on line 9).
+  const std::string unbounded = replace(replace(replace(kCase, "    axis: [1, 0, 0]\n", ""), "    half_u: 0.002\n", ""),
+                                        "    half_v: 0.005\n", "");
+  const std::string msg = error_of(replace(unbounded, "    point: [0.005, 0.005, 0.012]\n",
+                                           "    point: [0.005, 0.005, 0.012]\n    thickness: 0.004\n"));
+  EXPECT_NE(msg.find("case.yaml:10: walls[0].thickness: only a finite wall"), std::string::npos) << msg;
+  EXPECT_NE(error_of(replace(kCase, "    half_v: 0.005\n", "    half_v: 0.005\n    thickness: -1\n")).find("walls[0].thickness"),
+            std::string::npos);
 }
