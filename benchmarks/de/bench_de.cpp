@@ -3,12 +3,12 @@
 // step. Prints one JSON line. The bed is prepared here (lattice placement, settling under
 // gravity) or read from an `x y z r` file (--packing) so other codes can be timed on it.
 #include <boost/program_options.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
-#include <limits>
 #include <random>
 
 #include "fedem/core/parallel.hpp"
@@ -103,9 +103,8 @@ int main(int argc, char** argv) {
   }
   s.sort_particles_spatially();
   if (skin_ratio > 0.0) {
-    double r_min = std::numeric_limits<double>::infinity();
-    for (const double r : s.particles().radius) r_min = std::min(r_min, r);
-    s.settings().skin = skin_ratio * r_min;
+    const auto& radii = s.particles().radius;
+    s.settings().skin = skin_ratio * *std::min_element(radii.begin(), radii.end());
   }
   const double dt = 0.5 * p_wave_time_step(s.particles(), s.materials());
   s.settings().time_step = dt;

@@ -371,7 +371,7 @@ template <Rolling R, bool Finite>
     if (w.finite()) {
       const Vec3 g = w.from_nearest_point(s.position[i]);
       const double gn = g.norm();
-      overlap = w.touchable_from(s.position[i], g) ? r - gn : 0.0;
+      overlap = w.reachable(dw, gn) ? r - gn : 0.0;
       if (overlap > 0.0) n = g / gn;
     }
   }

@@ -82,10 +82,9 @@ struct Wall {
     if (!(thickness > 0.0)) return g;
     return g - std::clamp(d.dot(normal), -thickness, 0.0) * normal;
   }
-  /// Whether a sphere with centre x can touch this finite wall: from the front, or beside a block.
-  [[nodiscard]] bool touchable_from(const Vec3& x, const Vec3& from_nearest) const {
-    return distance(x) > 0.0 || (thickness > 0.0 && from_nearest.squaredNorm() > 0.0);
-  }
+  /// Whether a sphere can touch this finite wall, its centre at signed distance `d` from the
+  /// plane and `gap` = |from_nearest_point| from the wall: from the front, or beside a block.
+  [[nodiscard]] bool reachable(double d, double gap) const { return d > 0.0 || (thickness > 0.0 && gap > 0.0); }
   /// Whether the point projects into the rectangle grown by `margin` [m] on every side.
   [[nodiscard]] bool covers(const Vec3& x, double margin = 0.0) const {
     const Vec3 d = x - point;
