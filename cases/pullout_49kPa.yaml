@@ -24,14 +24,25 @@
 # on a 2-core machine; the paper's 5.1 mm is
 #   fedem-run cases/pullout_49kPa.yaml --set sample.generate.mean_radius=2.55e-3 \
 #                                      --set sample.generate.radius_spread=0.5e-3
-# (8× the spheres and half the step: about 16× the run time; measured on the CI variant: 205 s
-# of CPU against 13 s, so about 2.8 h of CPU for this case; not run end to end).
-# Run time measured (session 6, η_r = 0.05, `bash scripts/run_main.sh`, 2 threads, nothing else
-# running): 286 s wall, 566 s CPU (457 s CPU on one thread, the same forces); 4491 spheres,
-# 174,180 packing steps and 289,000 stage steps. The consolidation ended at its 100,000-step
-# limit on the FE residual's noise floor (below); the ten pulls converged. Stage-end force per
-# width 10.3, 15.4, 20.6, 26.6, 28.0, 32.6, 33.8, 31.7, 30.0, 25.9 kN/m at 2.5 … 25 mm.
-# Session 5 (η_r = 0.1): 307 s wall, 610 s CPU, all 11 stages converged, peak 33.9 kN/m.
+# (8× the spheres, half the step). Run end to end (session 9, commit c81cdc1, 2 threads):
+# 36,264 spheres, 53 min wall, 5201 s CPU (1.4 h; builds shared the machine for the first half
+# hour); packed to porosity 0.391 (the paper's 0.39; 341,080 steps), where this file's 30× jams
+# at 0.425: the slabs above and below the grid are 9 diameters thick there against 4.5 here;
+# all 11 stages converged, the consolidation in 24,000 steps. Stage-end force per width 8.10,
+# 14.85, 21.84, 25.73, 26.14, 21.67, 21.73, 22.50, 24.47, 26.36 kN/m at 2.5 … 25 mm (peak
+# 26.1 kN/m at 12.5 mm): cases/reference/pullout_49kPa_15xD50.csv, the reference this case names.
+# This file as is against it (session 9, c81cdc1, `fedem-run cases/pullout_49kPa.yaml --threads
+# 1`, cpu 0, load 2.3-3.9): 4494 spheres, 351 s wall, 312 s CPU; 7.55, 14.83, 21.69, 26.56,
+# 26.90, 27.35, 29.19, 25.53, 27.14, 28.24 kN/m: within 7 % of the paper resolution up to the
+# peak (12.5 mm: +2.9 %), 26-34 % above it at 15 and 17.5 mm, where the paper resolution's
+# grid slips after its peak and this one's keeps climbing; max rel 0.283, RMS rel 0.120 (the
+# summary's paper_resolution row). So the 30× default answers the pre-peak curve; past the peak
+# it is a sample of the slip, not the paper resolution's curve.
+# Consolidation at c81cdc1: converged in 15,000 steps at 30× (FE residual 7.7e-4) and 24,000 at
+# 15×. The floor described at the consolidation stage below was met by the session 5-7 samples
+# of this file; the sample has changed since (packing in 155,230 steps against 174,180, 4494
+# spheres against 4491; not bisected), so the session-6 forces (10.3, 15.4, 20.6, 26.6, 28.0,
+# 32.6, 33.8, 31.7, 30.0, 25.9 kN/m; 286 s wall, 566 s CPU on 2 threads) are of another sample.
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout
@@ -198,3 +209,8 @@ outputs:
   every_steps: 2000
   profiles:                     # Figs. 6 and 7: along longitudinal member 0
     - {name: member0, point: [0.01684, 0.01875, 0.0454], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
+references:
+  # This case at the paper's resolution (15× D50, the command in the file's header): the error of
+  # a run at this file's 30× against it is the up-scaling error (reported, not checked).
+  - {name: paper_resolution, file: reference/pullout_49kPa_15xD50.csv, x: clamp_displacement, y: clamp_force_per_width,
+     model_points: stage_ends}
