@@ -23,6 +23,13 @@
 # the one to 15 mm by the steady clamp force. Stage-end force per width 12.0, 18.6, 25.0, 30.8,
 # 34.1, 40.4, 50.0, 55.3, 54.1, 53.1 kN/m at 2.5 … 25 mm (peak 55.3 at 20 mm; the 49 kPa case:
 # 33.8 at 17.5 mm). Session 5 with η_r = 0.1: 574 s CPU, 12.7 … 60.5, 56.7 kN/m.
+# Session 9 (c81cdc1, `fedem-run cases/pullout_93kPa.yaml --threads 1`, cpu 0, load 2-4): 357 s
+# CPU, 535 s wall; 4494 spheres (the sample has changed since session 6, as in
+# cases/pullout_49kPa.yaml); the consolidation ended at its 100,000-step limit with the FE
+# residual at 1.5e-3 (DE 3e-4, servos 2e-4: the floor of cases/pullout_49kPa.yaml's consolidation
+# note, met by this case now and not by that one); the ten pulls converged. Stage-end force per
+# width 8.70, 17.12, 25.50, 32.05, 32.74, 39.34, 42.42, 47.67, 49.48, 54.25 kN/m at 2.5 … 25 mm,
+# above the 49 kPa case's (7.55 … 28.24 kN/m, same session) at every stage from 2.5 mm on.
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout
