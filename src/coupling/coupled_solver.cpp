@@ -67,6 +67,8 @@ void CoupledSolver::initialize() {
   rolling_ = interface_.rolling_stiffness > 0.0;
 
   const de::ParticleSet& p = de_.particles();
+  facet_force_.assign(static_cast<std::size_t>(p.size()), Vec3::Zero());
+  facet_moment_.assign(static_cast<std::size_t>(p.size()), Vec3::Zero());
   double r_max = 0.0;
   lambda_potential_ = 0.0;
   for (Index i = 0; i < p.size(); ++i) {
@@ -155,7 +157,12 @@ void CoupledSolver::update_broad_phase() {
 void CoupledSolver::collect_candidates() {
   const de::ParticleSet& p = de_.particles();
   grid_.find_candidates(position_at_search_, p.radius, skin_, all_offset_, all_facet_);
-  // Compact to the active spheres (reused buffers) and collect the hot quads.
+  // Compact to the active spheres (reused buffers) and collect the hot quads. A sphere that
+  // leaves the active list gets no facet load.
+  for (Index i : active_) {
+    facet_force_[static_cast<std::size_t>(i)].setZero();
+    facet_moment_[static_cast<std::size_t>(i)].setZero();
+  }
   active_.clear();
   cand_offset_.assign(1, 0);
   cand_facet_.clear();
@@ -221,14 +228,17 @@ void CoupledSolver::choose_steps() {
 }
 
 void CoupledSolver::de_substep(bool last) {
+  // The facet contacts read the spheres' positions, velocities and spins at the start of the
+  // step, which the DE contact pass does not change: they are formed first and handed to the
+  // fused DE step as loads, which adds them to each sphere's resultant after its pair and wall
+  // contacts, bitwise as adding them between the separate force and integration passes.
   const auto t0 = Clock::now();
   de_.begin_step();
-  de_.compute_forces();
   const auto t1 = Clock::now();
   const double dt = de_.time_step();
   update_broad_phase();
   contacts_.evaluate(facets_, node_v_, active_, cand_offset_, cand_facet_, de_.materials(), interface_, rolling_,
-                     de_.particles(), dt);
+                     de_.particles(), dt, facet_force_, facet_moment_);
   ++narrow_passes_;
   if (contacts_.statistics().max_overlap_ratio > settings_.max_overlap_ratio) {
     std::ostringstream s;
@@ -240,7 +250,7 @@ void CoupledSolver::de_substep(bool last) {
   }
   impulse_.add(facets_, contacts_.records(), dt);
   const auto t2 = Clock::now();
-  de_.integrate();
+  de_.compute_and_integrate({facet_force_, facet_moment_});
   de_.advance_walls();
   const auto t3 = Clock::now();
   // Between FE steps the facets move with the nodal velocities (nothing to do when the mesh is

@@ -59,23 +59,27 @@ void FacetContactList::remap(std::span<const Index> active) {
 void FacetContactList::evaluate(const FacetSet& facets, const std::vector<Vec3>& node_velocity,
                                 std::span<const Index> active, std::span<const Index> candidate_offset,
                                 std::span<const Index> candidate_facet, const de::MaterialTable& materials,
-                                const InterfaceMaterial& interface, bool rolling, de::ParticleSet& particles,
-                                double dt) {
+                                const InterfaceMaterial& interface, bool rolling, const de::ParticleSet& particles,
+                                double dt, std::span<Vec3> force, std::span<Vec3> moment) {
   FEDEM_VERIFY(offset_.size() == active.size() + 1,
                "FacetContactList::evaluate: call remap with the active list first");
+  const auto n = static_cast<std::size_t>(particles.size());
+  FEDEM_VERIFY(force.size() == n && moment.size() == n,
+               "FacetContactList::evaluate: one force and one moment entry per particle");
   if (rolling)
     evaluate_impl<de::Rolling::kOn>(facets, node_velocity, active, candidate_offset, candidate_facet, materials,
-                                    interface, particles, dt);
+                                    interface, particles, dt, force, moment);
   else
     evaluate_impl<de::Rolling::kOff>(facets, node_velocity, active, candidate_offset, candidate_facet, materials,
-                                     interface, particles, dt);
+                                     interface, particles, dt, force, moment);
 }
 
 template <de::Rolling R>
 void FacetContactList::evaluate_impl(const FacetSet& facets, const std::vector<Vec3>& node_velocity,
                                      std::span<const Index> active, std::span<const Index> candidate_offset,
                                      std::span<const Index> candidate_facet, const de::MaterialTable& materials,
-                                     const InterfaceMaterial& interface, de::ParticleSet& particles, double dt) {
+                                     const InterfaceMaterial& interface, const de::ParticleSet& particles,
+                                     double dt, std::span<Vec3> force, std::span<Vec3> moment) {
   const auto n_active = static_cast<std::ptrdiff_t>(active.size());
   const int threads = thread_count();
   if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(static_cast<std::size_t>(threads));
@@ -101,6 +105,8 @@ void FacetContactList::evaluate_impl(const FacetSet& facets, const std::vector<V
     ThreadScratch& s = scratch_[static_cast<std::size_t>(tid)];
     for (std::ptrdiff_t a = begin; a < end; ++a) {
       const auto i = static_cast<std::size_t>(active[static_cast<std::size_t>(a)]);
+      force[i] = Vec3::Zero();  // until contacts are found
+      moment[i] = Vec3::Zero();
       const auto old_begin = static_cast<std::size_t>(offset_[static_cast<std::size_t>(a)]);
       const auto old_end = static_cast<std::size_t>(offset_[static_cast<std::size_t>(a) + 1]);
       s.sides.clear();
@@ -166,8 +172,8 @@ void FacetContactList::evaluate_impl(const FacetSet& facets, const std::vector<V
         s.max_ratio = std::max(s.max_ratio, c.overlap / r);
         s.out.push_back(rec);
       }
-      particles.force[i] += f_sum;
-      particles.torque[i] += t_sum;
+      force[i] = f_sum;
+      moment[i] = t_sum;
       s.max_lambda = std::max(s.max_lambda, static_cast<double>(s.found.size()) * lambda_one);
     }
   }

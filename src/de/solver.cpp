@@ -292,7 +292,8 @@ StepArrays Solver::step_arrays() {
             wall_pairs_.force.data(), wall_pairs_.torque_a.data(), wall_pairs_.normal_stiffness.data()};
   s.gather = {adjacency_.b_offset.data(), adjacency_.b_entry.data(), adjacency_.first.data(), wall_first_.data(),
               pairs_.force.data(), pairs_.torque_a.data(), pairs_.torque_b.data(), wall_pairs_.force.data(),
-              wall_pairs_.torque_a.data(), wall_pairs_.normal_stiffness.data(), p.force.data(), p.torque.data()};
+              wall_pairs_.torque_a.data(), wall_pairs_.normal_stiffness.data(), nullptr, nullptr, p.force.data(),
+              p.torque.data()};
   s.integrate = {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.force.data(), p.torque.data(),
                  p.mass.data(), p.inertia.data(), p.radius.data(), p.flags.data(), position_at_build_.data(),
                  settings_.gravity, dt_, settings_.local_damping};
@@ -449,17 +450,21 @@ void Solver::advance_walls() {
   }
 }
 
-template <Rolling R, bool Finite>
-void Solver::fused_step() {
+template <Rolling R, bool Finite, bool Loads>
+void Solver::fused_step(const Vec3* load_force, const Vec3* load_moment) {
   // compute_forces() + integrate() in one pass over the rows (fused_rows): each particle is
   // summed and moved right after its last contact is computed. The same operations in the
-  // same order as the separate passes, so the same results for any thread count.
+  // same order as the separate passes, so the same results for any thread count. With Loads,
+  // each resultant takes the particle's load after its contacts, as a caller adding it between
+  // the separate passes does.
   if (materials_.revision() != params_revision_) update_contact_parameters();
   const Index n = particles_.size();
   if (pair_sums_.size() != static_cast<std::size_t>(n)) pair_sums_.assign(static_cast<std::size_t>(n), PairSum{});
   const Index* const first = adjacency_.first.data();
   const Index* const reach = adjacency_.b_reach.data();
-  const StepArrays s = step_arrays();
+  StepArrays s = step_arrays();
+  s.gather.load_force = load_force;
+  s.gather.load_moment = load_moment;
   // Thread u's rows [lo, hi) and the particles [lo, own_from) it leaves for after the barrier.
   const auto share = [&](int u, int nt) {
     const Index lo = fused_boundary(first, reach, n, u, nt), hi = fused_boundary(first, reach, n, u + 1, nt);
@@ -480,7 +485,7 @@ void Solver::fused_step() {
 #endif
     StepTotals mine;
     const auto [lo, hi, own_from] = share(t, nt);
-    fused_rows_for<R, Finite>(KernelIsa(kernel_isa_), s, lo, hi, own_from, mine);
+    fused_rows_for<R, Finite, Loads>(KernelIsa(kernel_isa_), s, lo, hi, own_from, mine);
     if (nt > 1) {
       // The particles every thread left, [lo_u, own_from_u) for u = 1 .. nt − 1 one after the
       // other, shared out evenly: all contacts are computed now.
@@ -496,7 +501,8 @@ void Solver::fused_step() {
       for (int u = 1; u < nt; ++u) {
         const auto r = share(u, nt);
         const std::size_t a = std::max(from, offset), b = std::min(to, offset + (r[2] - r[0]));
-        if (a < b) integrate_range_for<true>(KernelIsa(kernel_isa_), s, r[0] + (a - offset), r[0] + (b - offset), mine);
+        if (a < b)
+          integrate_range_for<true, Loads>(KernelIsa(kernel_isa_), s, r[0] + (a - offset), r[0] + (b - offset), mine);
         offset += r[2] - r[0];
       }
     }
@@ -514,15 +520,29 @@ void Solver::fused_step() {
   finish_step({max_travel2, max_step_ratio, bad});
 }
 
+template <bool Loads>
+void Solver::fused_step_for(const Vec3* load_force, const Vec3* load_moment) {
+  if (rolling_) {
+    if (finite_walls_) fused_step<Rolling::kOn, true, Loads>(load_force, load_moment);
+    else fused_step<Rolling::kOn, false, Loads>(load_force, load_moment);
+  } else {
+    if (finite_walls_) fused_step<Rolling::kOff, true, Loads>(load_force, load_moment);
+    else fused_step<Rolling::kOff, false, Loads>(load_force, load_moment);
+  }
+}
+
+void Solver::compute_and_integrate() { fused_step_for<false>(nullptr, nullptr); }
+
+void Solver::compute_and_integrate(const ExternalLoads& loads) {
+  const auto n = static_cast<std::size_t>(particles_.size());
+  FEDEM_VERIFY(loads.force.size() == n && loads.moment.size() == n,
+               "Solver::compute_and_integrate: the loads must have one force and one moment per particle");
+  fused_step_for<true>(loads.force.data(), loads.moment.data());
+}
+
 void Solver::step() {
   begin_step();
-  if (rolling_) {
-    if (finite_walls_) fused_step<Rolling::kOn, true>();
-    else fused_step<Rolling::kOn, false>();
-  } else {
-    if (finite_walls_) fused_step<Rolling::kOff, true>();
-    else fused_step<Rolling::kOff, false>();
-  }
+  compute_and_integrate();
   advance_walls();
 }
 

@@ -505,7 +505,10 @@ struct GatherArrays {
   const Vec3* wall_force;
   const Vec3* wall_torque;
   const double* wall_stiffness;
-  Vec3* force;   // out: resultant contact force [N]
+  // A step with external loads (Loads = true below): per particle, added after the contacts.
+  const Vec3* load_force;   // [N]
+  const Vec3* load_moment;  // [N m]
+  Vec3* force;   // out: resultant contact force [N] (with the load, if any)
   Vec3* torque;  // out: resultant contact moment [N m]
 };
 
@@ -519,9 +522,17 @@ struct GatherArrays {
   }
 }
 
+/// Adds particle i's external load to f and t (after its contacts: (pairs + walls) + load, as a
+/// caller adding it to the resultant between compute_forces() and integrate() does).
+[[gnu::always_inline]] inline void add_load(const GatherArrays& s, std::size_t i, Vec3& f, Vec3& t) {
+  f += s.load_force[i];
+  t += s.load_moment[i];
+}
+
 /// Particle i's resultant, its contacts summed in contact order (race-free, deterministic):
 /// first those where it is B (they precede its own row in the (a, b)-sorted list), then its
-/// row as A, then its wall contacts.
+/// row as A, then its wall contacts; with Loads, then its external load.
+template <bool Loads = false>
 [[gnu::always_inline]] inline void gather_particle(const GatherArrays& s, std::size_t i) {
   Vec3 f = Vec3::Zero(), t = Vec3::Zero();
   for (Index e = s.b_offset[i]; e < s.b_offset[i + 1]; ++e) {
@@ -535,6 +546,7 @@ struct GatherArrays {
     t += s.torque_a[k];
   }
   add_wall_contacts(s, i, f, t);
+  if constexpr (Loads) add_load(s, i, f, t);
   s.force[i] = f;
   s.torque[i] = t;
 }
@@ -689,13 +701,15 @@ struct IntegrateQueue {
   }
 };
 
-/// The leapfrog of particles [lo, hi), W at a time; with Gather, each particle's contacts are
-/// summed into its resultant first (one pass over the particles instead of two).
-template <int W, bool Gather>
+/// The leapfrog of particles [lo, hi), W at a time; with Gather, each particle's contacts (and
+/// with Loads its external load) are summed into its resultant first (one pass over the
+/// particles instead of two).
+template <int W, bool Gather, bool Loads = false>
 [[gnu::always_inline]] inline void integrate_range(const StepArrays& s, std::size_t lo, std::size_t hi, StepTotals& t) {
+  static_assert(Gather || !Loads, "the external loads are added as the contacts are summed");
   IntegrateQueue<W> queue(t);
   for (std::size_t i = lo; i < hi; ++i) {
-    if constexpr (Gather) gather_particle(s.gather, i);
+    if constexpr (Gather) gather_particle<Loads>(s.gather, i);
     queue.push(s.integrate, i);
   }
   queue.finish(s.integrate, t);
@@ -730,11 +744,14 @@ template <Rolling R, bool Finite>
   }
 }
 
-/// Particle i's resultant from its running sum (which restarts at zero) and its walls.
+/// Particle i's resultant from its running sum (which restarts at zero) and its walls, then
+/// with Loads its external load (the order of gather_particle<Loads>).
+template <bool Loads>
 [[gnu::always_inline]] inline void finish_sum(const StepArrays& s, std::size_t i) {
   Vec3 f = s.sums[i].force, t = s.sums[i].torque;
   s.sums[i] = PairSum{};
   add_wall_contacts(s.gather, i, f, t);
+  if constexpr (Loads) add_load(s.gather, i, f, t);
   s.gather.force[i] = f;
   s.gather.torque[i] = t;
 }
@@ -745,9 +762,10 @@ template <Rolling R, bool Finite>
 /// never read i: its update can follow its row at once, while its data are still in cache.
 /// Particles [lo, own_from) are B of some contact of an earlier thread's rows; their update
 /// waits for the step's barrier (an earlier thread still reads their state and writes their
-/// contacts) and sums their contacts with gather_particle.
+/// contacts) and sums their contacts with gather_particle. With Loads, each resultant takes
+/// the particle's external load after its contacts (finish_sum, gather_particle).
 /// W lanes for the walls and the leapfrog, WP for the pair law.
-template <Rolling R, bool Finite, int W, int WP = W>
+template <Rolling R, bool Finite, bool Loads, int W, int WP = W>
 [[gnu::always_inline]] inline void fused_rows(const StepArrays& s, std::size_t lo, std::size_t hi, std::size_t own_from,
                                               StepTotals& t) {
   const Index* const first = s.gather.first;
@@ -773,7 +791,7 @@ template <Rolling R, bool Finite, int W, int WP = W>
     }
     for (; next < end; ++next) {
       if (next >= own_from) {
-        finish_sum(s, next);
+        finish_sum<Loads>(s, next);
         queue.push(s.integrate, next);
       }
     }
@@ -793,13 +811,13 @@ template <Rolling R>
 void pair_entries_portable(const PairArrays& s, Index c0, Index c1, double dt, double& max_ratio, Index& touching) {
   pair_entries<R, kPortableLanes>(s, c0, c1, dt, max_ratio, touching);
 }
-template <bool Gather>
+template <bool Gather, bool Loads>
 void integrate_range_portable(const StepArrays& s, std::size_t lo, std::size_t hi, StepTotals& t) {
-  integrate_range<kPortableLanes, Gather>(s, lo, hi, t);
+  integrate_range<kPortableLanes, Gather, Loads>(s, lo, hi, t);
 }
-template <Rolling R, bool Finite>
+template <Rolling R, bool Finite, bool Loads>
 void fused_rows_portable(const StepArrays& s, std::size_t lo, std::size_t hi, std::size_t own_from, StepTotals& t) {
-  fused_rows<R, Finite, kPortableLanes>(s, lo, hi, own_from, t);
+  fused_rows<R, Finite, Loads, kPortableLanes>(s, lo, hi, own_from, t);
 }
 #if FEDEM_PAIR_AVX2
 #define FEDEM_WIDE_KERNELS(SUFFIX, TARGET, W, WP)                                                                      \
@@ -808,15 +826,15 @@ void fused_rows_portable(const StepArrays& s, std::size_t lo, std::size_t hi, st
                                                              double& max_ratio, Index& touching) {              \
     pair_entries<R, WP>(s, c0, c1, dt, max_ratio, touching);                                                    \
   }                                                                                                             \
-  template <bool Gather>                                                                                        \
+  template <bool Gather, bool Loads>                                                                            \
   __attribute__((target(TARGET))) void integrate_range_##SUFFIX(const StepArrays& s, std::size_t lo,            \
                                                                 std::size_t hi, StepTotals& t) {                \
-    integrate_range<W, Gather>(s, lo, hi, t);                                                                   \
+    integrate_range<W, Gather, Loads>(s, lo, hi, t);                                                            \
   }                                                                                                             \
-  template <Rolling R, bool Finite>                                                                             \
+  template <Rolling R, bool Finite, bool Loads>                                                                 \
   __attribute__((target(TARGET))) void fused_rows_##SUFFIX(const StepArrays& s, std::size_t lo, std::size_t hi, \
                                                            std::size_t own_from, StepTotals& t) {               \
-    fused_rows<R, Finite, W, WP>(s, lo, hi, own_from, t);                                                        \
+    fused_rows<R, Finite, Loads, W, WP>(s, lo, hi, own_from, t);                                                \
   }
 FEDEM_WIDE_KERNELS(avx2, "avx2", 4, 4)
 FEDEM_WIDE_KERNELS(avx512, "avx2,avx512f,avx512vl", 4, 8)
@@ -845,24 +863,24 @@ void pair_entries_for(KernelIsa isa, const PairArrays& s, Index c0, Index c1, do
   (void)isa;
   pair_entries_portable<R>(s, c0, c1, dt, max_ratio, touching);
 }
-template <bool Gather>
+template <bool Gather, bool Loads = false>
 void integrate_range_for(KernelIsa isa, const StepArrays& s, std::size_t lo, std::size_t hi, StepTotals& t) {
 #if FEDEM_PAIR_AVX2
-  if (isa == KernelIsa::kAvx512) return integrate_range_avx512<Gather>(s, lo, hi, t);
-  if (isa == KernelIsa::kAvx2) return integrate_range_avx2<Gather>(s, lo, hi, t);
+  if (isa == KernelIsa::kAvx512) return integrate_range_avx512<Gather, Loads>(s, lo, hi, t);
+  if (isa == KernelIsa::kAvx2) return integrate_range_avx2<Gather, Loads>(s, lo, hi, t);
 #endif
   (void)isa;
-  integrate_range_portable<Gather>(s, lo, hi, t);
+  integrate_range_portable<Gather, Loads>(s, lo, hi, t);
 }
-template <Rolling R, bool Finite>
+template <Rolling R, bool Finite, bool Loads>
 void fused_rows_for(KernelIsa isa, const StepArrays& s, std::size_t lo, std::size_t hi, std::size_t own_from,
                     StepTotals& t) {
 #if FEDEM_PAIR_AVX2
-  if (isa == KernelIsa::kAvx512) return fused_rows_avx512<R, Finite>(s, lo, hi, own_from, t);
-  if (isa == KernelIsa::kAvx2) return fused_rows_avx2<R, Finite>(s, lo, hi, own_from, t);
+  if (isa == KernelIsa::kAvx512) return fused_rows_avx512<R, Finite, Loads>(s, lo, hi, own_from, t);
+  if (isa == KernelIsa::kAvx2) return fused_rows_avx2<R, Finite, Loads>(s, lo, hi, own_from, t);
 #endif
   (void)isa;
-  fused_rows_portable<R, Finite>(s, lo, hi, own_from, t);
+  fused_rows_portable<R, Finite, Loads>(s, lo, hi, own_from, t);
 }
 
 /// Particles [lo, hi) of thread t of nt: contiguous, equal shares.

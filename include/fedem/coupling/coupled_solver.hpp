@@ -7,10 +7,13 @@
 ///
 ///     clear the interface impulse J
 ///     repeat n times (DE steps):
-///         broad phase if needed (facet grid invalid, or a sphere moved a skin)
-///         DE contact forces; facet contacts by the DE law with the interface material,
-///         their forces added to the spheres; J += Δt_DE × Eq. 12 shares of the reactions
-///         integrate the spheres, move the walls
+///         DE neighbour lists if needed; broad phase if needed (facet grid invalid, or a
+///         sphere moved a skin)
+///         facet contacts by the DE law with the interface material, from the spheres' state
+///         at the start of the step; J += Δt_DE × Eq. 12 shares of the reactions
+///         the DE step in one pass (de::Solver::compute_and_integrate): pair and wall contacts,
+///         each sphere's resultant with its facet force and moment added after them, the
+///         leapfrog; move the walls
 ///         move the facet nodes by Δt_DE × the nodal velocities, refresh the facets (Eq. 11)
 ///         that are candidates of some sphere (see "Facet refresh" below)
 ///     contact stiffness at the facet nodes into the FE step bound (add_node_stiffness)
@@ -170,6 +173,9 @@ class CoupledSolver {
   // Broad phase: candidates per active sphere.
   std::vector<Index> all_offset_, all_facet_;
   std::vector<Index> active_, cand_offset_, cand_facet_;
+  // Per particle: the facet contacts' force [N] and moment [N m] of this DE step, handed to the
+  // DE step as external loads; zero for every sphere not in active_.
+  std::vector<Vec3> facet_force_, facet_moment_;
   std::vector<Vec3> position_at_search_;
   std::vector<Index> hot_quads_;   // quads of the candidate facets, ascending
   std::vector<char> quad_is_hot_;  // per quad (scratch for hot_quads_)

@@ -24,7 +24,7 @@
 ///
 /// ## Parallel evaluation
 /// Each active sphere is visited by exactly one thread, which forms its contacts, writes them
-/// in its own buffer and adds their forces to that sphere's force and torque only. The threads'
+/// in its own buffer and writes their summed force and moment to that sphere's entry only. The threads'
 /// buffers hold contiguous ranges of active spheres and are joined in range order, so the list
 /// (and everything summed from it) is bitwise identical for any thread count.
 #include <span>
@@ -79,15 +79,18 @@ class FacetContactList {
   /// Re-align the stored contacts with a new, ascending list of active spheres.
   void remap(std::span<const Index> active);
 
-  /// Form this step's contacts of the active spheres (`active` as last passed to remap) and
-  /// add their forces and moments to particles.force / torque.
+  /// Form this step's contacts of the active spheres (`active` as last passed to remap) from
+  /// the spheres' positions, velocities and spins, and set force[i] / moment[i] of each active
+  /// sphere i to the sum of its contacts' forces [N] and moments about its centre [N m] (+0
+  /// when it touches nothing); the entries of the other spheres are not touched (the DE step
+  /// adds them to the contact resultants: de::ExternalLoads).
   /// candidate_offset / candidate_facet: CSR of candidate facets per active sphere.
   /// node_velocity: per FE node [m/s] (facet velocity at the contact, Eq. 12 interpolation).
   /// dt: the DE step [s]. The law with or without rolling is chosen by `rolling` once per call.
   void evaluate(const FacetSet& facets, const std::vector<Vec3>& node_velocity, std::span<const Index> active,
                 std::span<const Index> candidate_offset, std::span<const Index> candidate_facet,
                 const de::MaterialTable& materials, const InterfaceMaterial& interface, bool rolling,
-                de::ParticleSet& particles, double dt);
+                const de::ParticleSet& particles, double dt, std::span<Vec3> force, std::span<Vec3> moment);
 
   /// Contacts of the last evaluation, in sphere then patch order.
   [[nodiscard]] std::span<const FacetContactRecord> records() const { return records_; }
@@ -104,8 +107,8 @@ class FacetContactList {
   template <de::Rolling R>
   void evaluate_impl(const FacetSet& facets, const std::vector<Vec3>& node_velocity, std::span<const Index> active,
                      std::span<const Index> candidate_offset, std::span<const Index> candidate_facet,
-                     const de::MaterialTable& materials, const InterfaceMaterial& interface, de::ParticleSet& particles,
-                     double dt);
+                     const de::MaterialTable& materials, const InterfaceMaterial& interface,
+                     const de::ParticleSet& particles, double dt, std::span<Vec3> force, std::span<Vec3> moment);
 
   struct ThreadScratch {
     SphereFacetNarrowPhase narrow;

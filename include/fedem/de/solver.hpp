@@ -2,12 +2,18 @@
 /// The discrete element solver: spheres, walls, persistent contacts, damped leapfrog.
 ///
 /// One step (Solver::step) is
-///   begin_step()      rebuild the neighbour lists when a particle or wall has moved half the skin
-///   compute_forces()  contact forces of every pair and wall contact, summed per particle
-///   integrate()       Cundall-damped leapfrog of free particles (gravity added here)
-///   advance_walls()   prescribed and servo wall motion
-/// Code that couples other forces in (the FE interface) calls the phases itself and adds its
-/// forces to particles().force / torque between compute_forces() and integrate().
+///   begin_step()             rebuild the neighbour lists when a particle or wall has moved half
+///                            the skin
+///   compute_and_integrate()  contact forces of every pair and wall contact, summed per particle,
+///                            and the Cundall-damped leapfrog of free particles (gravity added
+///                            there), in one pass: each particle moves right after its contacts
+///   advance_walls()          prescribed and servo wall motion
+/// compute_and_integrate() is bitwise compute_forces() followed by integrate(); those two stay
+/// for callers that read or change particles().force / torque in between. Code that couples
+/// other forces in (the FE interface) passes them as ExternalLoads to
+/// compute_and_integrate(loads): each resultant is then (pairs + walls) + load, bitwise what
+/// adding the load to particles().force / torque between compute_forces() and integrate() gives.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,6 +42,15 @@ struct ContactStatistics {
   Index pair_contacts = 0;      ///< touching particle-particle pairs
   Index wall_contacts = 0;      ///< touching particle-wall pairs
   double max_overlap_ratio = 0; ///< max Δ_N / min(r_A, r_B)
+};
+
+/// Per-particle loads of a step besides the contacts and gravity, in the global frame: force [N]
+/// and moment about the centre [N m], one entry per particle (particles().size() each). A
+/// particle without a load has +0 or −0 (both leave its resultant's bits unchanged: a sum of
+/// contact terms that starts from +0 is never −0, so adding a zero is exact).
+struct ExternalLoads {
+  std::span<const Vec3> force;
+  std::span<const Vec3> moment;
 };
 
 struct SolverState;  // fedem/de/solver_state.hpp
@@ -79,6 +94,11 @@ class Solver {
   void step();
   void run(long steps);
   void begin_step();
+  /// compute_forces() and integrate() in one pass (bitwise the same results).
+  void compute_and_integrate();
+  /// The same with `loads` added to each particle's contact resultant before the leapfrog
+  /// (particles().force / torque then hold contacts + load, as after the separate phases).
+  void compute_and_integrate(const ExternalLoads& loads);
   void compute_forces();
   void integrate();
   void advance_walls();
@@ -124,7 +144,10 @@ class Solver {
   void wall_totals();
   void gather_forces();
   template <bool Gather> void integrate_all();  // Gather: sum each particle's contacts first
-  template <Rolling R, bool Finite> void fused_step();  // contacts, sum and leapfrog in one pass
+  // Contacts, sum and leapfrog in one pass; Loads: load_force / load_moment (per particle) are
+  // added to the resultants.
+  template <Rolling R, bool Finite, bool Loads> void fused_step(const Vec3* load_force, const Vec3* load_moment);
+  template <bool Loads> void fused_step_for(const Vec3* load_force, const Vec3* load_moment);
   detail::StepArrays step_arrays();
   void finish_step(const StepChecks& checks);
   void rebuild_neighbors();
