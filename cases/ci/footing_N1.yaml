@@ -56,6 +56,10 @@
 # 2.78, 3.47 MPa. The paper's "N = 1 settles less than N = 0" does not hold here (N = 0: 5.07,
 # 7.35, 9.91 mm), nor with seed 7 at 15 kPa (N = 1 6.11 mm, N = 0 6.43 mm); it holds with seed 7
 # only where that N = 0 sample fails (30, 45 kPa: N = 1 10.68, 13.14 mm).
+# Why, measured in session 9 (docs/regression.md, "the CI footing order"): this 0.3 m box's
+# smooth end walls, 1.5 B from the footing, hold the unreinforced sand's failure wedges in. In a
+# box twice as long at 20× D50 the N = 0 sand fails between 15 and 30 kPa (seeds 6 and 7) while
+# N = 1 and N = 2 carry 30 kPa; the box stays 0.3 m so that the case fits CI's time.
 #
 # Reference and tolerance: cases/ci/reference/footing_N1.csv is this case's own run (its header
 # says which), footing_settlement at the stage ends against the stage index (the stage, not the

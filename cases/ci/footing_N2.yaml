@@ -60,6 +60,10 @@
 # 6.11, 10.68, 13.14 mm) and "the N = 1 grid deflects more than the N = 2 grids" (N = 1: 5.44,
 # 7.95, 11.78 mm). The reinforced CI samples are looser (fewer spheres) and their grids are only
 # 1.6 mean diameters apart at this resolution.
+# Why, measured in session 9 (docs/regression.md, "the CI footing order"): this 0.3 m box's
+# smooth end walls, 1.5 B from the footing, hold the unreinforced sand's failure wedges in. In a
+# box twice as long at 20× D50 the N = 0 sand fails between 15 and 30 kPa (seeds 6 and 7) while
+# N = 1 and N = 2 carry 30 kPa; the box stays 0.3 m so that the case fits CI's time.
 #
 # Reference and tolerance: cases/ci/reference/footing_N2.csv is this case's own run (its header
 # says which), footing_settlement at the stage ends against the stage index (the stage, not the
