@@ -227,6 +227,53 @@ void CoupledSolver::choose_steps() {
   fe_->set_time_step(n_ * dt);
 }
 
+namespace {
+const char* member_name(fe::MemberTag t) {
+  switch (t) {
+    case fe::MemberTag::kLongitudinal: return "longitudinal member";
+    case fe::MemberTag::kTransverse: return "transverse member";
+    case fe::MemberTag::kJunction: return "junction";
+    case fe::MemberTag::kNone: break;
+  }
+  return nullptr;
+}
+}  // namespace
+
+std::string CoupledSolver::overlap_failure_message(double dt) const {
+  // Only on failure: find the deepest contact and describe the sphere and what it touches, so
+  // that a user can tell a sphere crushed between members from one pressed through a thin face.
+  const auto records = contacts_.records();
+  const de::ParticleSet& p = de_.particles();
+  std::size_t worst = 0;
+  double worst_ratio = -1.0;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const double ratio = records[k].overlap / p.radius[static_cast<std::size_t>(records[k].sphere)];
+    if (ratio > worst_ratio) worst_ratio = ratio, worst = k;
+  }
+  std::ostringstream s;
+  s << "coupling instability at DE step " << de_.step_count() << ": a sphere-facet overlap reached "
+    << 100.0 * contacts_.statistics().max_overlap_ratio << " % of the radius (limit "
+    << 100.0 * settings_.max_overlap_ratio << " %)";
+  if (worst_ratio >= 0.0) {
+    const FacetContactRecord& c = records[worst];
+    const auto i = static_cast<std::size_t>(c.sphere);
+    const Vec3& x = p.position[i];
+    s << ". Sphere id " << p.id[i] << " (radius " << 1e3 * p.radius[i] << " mm, centre [" << x.x() << ", " << x.y()
+      << ", " << x.z() << "] m): overlap " << 1e3 * c.overlap << " mm, normal force " << c.normal_force
+      << " N on element " << facets_.quad_element(c.quad);
+    if (const char* member = member_name(facets_.quad_member(c.quad))) s << " (" << member << ")";
+    s << ", face normal [" << c.normal.x() << ", " << c.normal.y() << ", " << c.normal.z() << "]";
+    int others = 0;
+    double others_force = 0.0;
+    for (const FacetContactRecord& o : records)
+      if (o.sphere == c.sphere && &o != &c) ++others, others_force += o.normal_force;
+    if (others > 0) s << "; it touches " << others << " more facet patch(es), " << others_force << " N in all";
+  }
+  s << ". Likely cause: the interface modulus is too low for the load, or the DE step (" << dt
+    << " s) was fixed above the bound of the facet contacts";
+  return s.str();
+}
+
 void CoupledSolver::de_substep(bool last) {
   // The facet contacts read the spheres' positions, velocities and spins at the start of the
   // step, which the DE contact pass does not change: they are formed first and handed to the
@@ -240,14 +287,8 @@ void CoupledSolver::de_substep(bool last) {
   contacts_.evaluate(facets_, node_v_, active_, cand_offset_, cand_facet_, de_.materials(), interface_, rolling_,
                      de_.particles(), dt, facet_force_, facet_moment_);
   ++narrow_passes_;
-  if (contacts_.statistics().max_overlap_ratio > settings_.max_overlap_ratio) {
-    std::ostringstream s;
-    s << "coupling instability at DE step " << de_.step_count() << ": a sphere-facet overlap reached "
-      << 100.0 * contacts_.statistics().max_overlap_ratio << " % of the radius (limit "
-      << 100.0 * settings_.max_overlap_ratio << " %). Likely cause: the interface modulus is too low for the load, "
-      << "or the DE step (" << dt << " s) was fixed above the bound of the facet contacts";
-    throw InstabilityError(s.str());
-  }
+  if (contacts_.statistics().max_overlap_ratio > settings_.max_overlap_ratio)
+    throw InstabilityError(overlap_failure_message(dt));
   impulse_.add(facets_, contacts_.records(), dt);
   const auto t2 = Clock::now();
   de_.compute_and_integrate({facet_force_, facet_moment_});

@@ -50,6 +50,7 @@
 /// continues from it bitwise identically once the DE and FE solvers are restored.
 #include <chrono>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "fedem/core/types.hpp"
@@ -149,6 +150,8 @@ class CoupledSolver {
  private:
   void choose_steps();
   void de_substep(bool last);  // last: the FE step's final DE step (defers the facet refresh)
+  /// The overlap detector's message: the deepest contact's sphere, facet and force (on failure only).
+  [[nodiscard]] std::string overlap_failure_message(double dt) const;
   void update_broad_phase();
   void collect_candidates();  // active spheres, their candidates and the hot quads, from the grid
   bool load_fe_state();  // true when a node position changed

@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "fedem/core/error.hpp"
 #include "fedem/core/parallel.hpp"
 #include "fedem/coupling/coupled_solver.hpp"
 #include "verification/coupling/coupled_scene.hpp"
@@ -140,4 +142,40 @@ TEST_F(CoupledStability, FastSpheresDoNotTunnelThroughAThinMember) {
     EXPECT_GT(x.z(), 1e-3) << "aim " << k << ": the sphere passed through the member";
     EXPECT_GT(one.particles().velocity[0].z(), 0.0) << "aim " << k << ": the sphere bounced back";
   }
+}
+
+TEST_F(CoupledStability, AnOverlapPastTheLimitStopsTheRunNamingTheSphereAndFacet) {
+  // A sphere at 20 m/s onto a fixed block whose interface modulus is 10^-5 of the sand's:
+  // K_N = 2 r E_s E_i / (E_s + E_i) ≈ 5 N/m would need Δ_N = v √(m / K_N) ≈ 0.1 m ≫ r to stop
+  // m = 1.7e-4 kg, so the 50 % limit must trip within the first millimetres. The run must stop with the sphere's id, radius and
+  // the facet it presses on, instead of carrying on or passing the sphere through the block.
+  fe::Mesh mesh = box_mesh(2, 2, 1, Vec3::Zero(), Vec3(0.04, 0.04, 0.01));
+  fe::RelaxationSolver block(mesh, fe::ElasticMaterial(2.8e9, 0.3));
+  std::vector<Index> all(static_cast<std::size_t>(mesh.node_count()));
+  for (Index n = 0; n < mesh.node_count(); ++n) all[static_cast<std::size_t>(n)] = n;
+  block.constrain(all);
+  de::SolverSettings ds;
+  ds.gravity = Vec3::Zero();
+  de::Solver one(ds);
+  const int m = add_sand(one);
+  const double r = 2.5e-3;
+  one.particles().add(Vec3(0.013, 0.011, 0.01 + 1.05 * r), r, m, one.materials());
+  one.particles().velocity[0] = Vec3(0, 0, -20);
+  InterfaceMaterial soft;
+  soft.young_modulus = 1e3;
+  CoupledSolver coupled(one, block, soft);
+  coupled.initialize();
+  std::string message;
+  try {
+    for (int s = 0; s < 20000; ++s) coupled.step();
+  } catch (const fedem::InstabilityError& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "the overlap limit never tripped";
+  EXPECT_NE(message.find("% of the radius (limit 50 %)"), std::string::npos) << message;
+  EXPECT_NE(message.find("Sphere id 0 (radius 2.5 mm"), std::string::npos) << message;
+  EXPECT_NE(message.find("N on element "), std::string::npos) << message;
+  EXPECT_NE(message.find("face normal ["), std::string::npos) << message;
+  EXPECT_NE(message.find("interface modulus"), std::string::npos) << message;
+  EXPECT_TRUE(one.particles().position[0].allFinite());
 }
