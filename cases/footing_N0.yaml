@@ -70,7 +70,10 @@
 # preparation (36 layers of about 38,000 steps each over a growing bed: 5.7e10 sphere-steps)
 # about 2.4 h and the 7.5 s of stages (773,000 steps: 6.2e10) about 2.6 h. A linear
 # extrapolation: not measured at this size (larger neighbour lists and caches may cost more);
-# 2 threads halve it at best.
+# 2 threads halve it at best. A check of the per-sphere cost at this size (session 10):
+# fedem-bench-de on a settled bed of 100,000 spheres of the pullout sand runs 0.11 µs per
+# sphere-step on one thread (8.9-9.3 M particle-steps/s, README), so the cost per sphere does
+# not grow at 80,000; the estimate's 0.15 µs carries the CI run's rebuilds and deposition.
 # Session 8: raining with tan 5° lengthens the deposition (the full direct shear: 417,281 steps
 # against 333,533 with the full friction, +25 %); the estimate above predates it.
 run:

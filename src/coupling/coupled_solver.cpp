@@ -268,6 +268,14 @@ std::string CoupledSolver::overlap_failure_message(double dt) const {
     for (const FacetContactRecord& o : records)
       if (o.sphere == c.sphere && &o != &c) ++others, others_force += o.normal_force;
     if (others > 0) s << "; it touches " << others << " more facet patch(es), " << others_force << " N in all";
+    // A sphere held by a rigid wall on the far side cannot give way: name the wall.
+    for (const de::Wall& w : de_.walls()) {
+      const bool unbounded = std::isinf(w.half_u) && std::isinf(w.half_v);
+      const double gap = (x - w.point).dot(w.normal) - p.radius[i];
+      if (unbounded && gap < 0.0 && w.normal.dot(c.normal) < 0.0)
+        s << "; it is pressed against wall '" << w.name << "' (overlap " << -1e3 * gap
+          << " mm): squeezed between the structure and the wall";
+    }
   }
   s << ". Likely cause: the interface modulus is too low for the load, or the DE step (" << dt
     << " s) was fixed above the bound of the facet contacts";

@@ -179,3 +179,43 @@ TEST_F(CoupledStability, AnOverlapPastTheLimitStopsTheRunNamingTheSphereAndFacet
   EXPECT_NE(message.find("interface modulus"), std::string::npos) << message;
   EXPECT_TRUE(one.particles().position[0].allFinite());
 }
+
+TEST_F(CoupledStability, AnOverlapFailureNamesTheWallThatSqueezesTheSphere) {
+  // A lid moving down at 1 mm/s presses a sphere (moving with it, just touching it) into a
+  // block with a very soft interface (E_i = 10^-5 of the sand's): the soft facet spring pushes
+  // the sphere back against the lid all the way, so the facet overlap passes 50 % of the radius
+  // while the sphere touches the lid; the message must name the lid.
+  fe::Mesh mesh = box_mesh(2, 2, 1, Vec3::Zero(), Vec3(0.04, 0.04, 0.01));
+  fe::RelaxationSolver block(mesh, fe::ElasticMaterial(2.8e9, 0.3));
+  std::vector<Index> all(static_cast<std::size_t>(mesh.node_count()));
+  for (Index n = 0; n < mesh.node_count(); ++n) all[static_cast<std::size_t>(n)] = n;
+  block.constrain(all);
+  de::SolverSettings ds;
+  ds.gravity = Vec3::Zero();
+  de::Solver one(ds);
+  const int m = add_sand(one);
+  const double r = 2.5e-3;
+  one.particles().add(Vec3(0.013, 0.011, 0.01 + r), r, m, one.materials());
+  one.particles().velocity[0] = Vec3(0, 0, -1e-3);
+  de::Wall lid;
+  lid.name = "lid";
+  lid.point = Vec3(0, 0, 0.01 + 2.0 * r - 1e-7);
+  lid.normal = -Vec3::UnitZ();
+  lid.material = m;
+  lid.control = de::WallControl::kVelocity;
+  lid.velocity = Vec3(0, 0, -1e-3);
+  one.add_wall(lid);
+  InterfaceMaterial soft;
+  soft.young_modulus = 1e3;
+  CoupledSolver coupled(one, block, soft);
+  coupled.initialize();
+  std::string message;
+  try {
+    for (int s = 0; s < 400000; ++s) coupled.step();
+  } catch (const fedem::InstabilityError& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "the overlap limit never tripped";
+  EXPECT_NE(message.find("Sphere id 0"), std::string::npos) << message;
+  EXPECT_NE(message.find("pressed against wall 'lid'"), std::string::npos) << message;
+}
