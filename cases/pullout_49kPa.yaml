@@ -61,6 +61,13 @@
 # Measured on the session-5 run with n = 1 (holds of 100,000 steps at 15, 17.5 and 20 mm): it
 # would have ended those holds after 52,000, 22,000 and 28,000 steps at forces 6 %, 2 % and 3 %
 # above the 100,000-step ones; before the peak every hold ends on the residual first.
+#
+# Session 10: the grid's front end is inside the box (origin x = 16.84 mm) and approaches the
+# front wall as it is pulled, where the experiment's grid runs out through the wall to the clamp.
+# Once the end face is within a mean sphere diameter of the wall (from about 7 mm of pull at 30×,
+# 12 mm at 15×) it presses sand against the wall, an artificial resistance in the curves past
+# there; at 93 kPa and 15× it crushed a sphere and stopped the run at 14.65 mm
+# (cases/pullout_93kPa.yaml, docs/regression.md). The fix, a lead through the wall, is not made yet.
 run:
   time_step_safety: 0.3
   local_damping: 0.2            # Table 1

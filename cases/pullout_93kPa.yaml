@@ -30,6 +30,16 @@
 # note, met by this case now and not by that one); the ten pulls converged. Stage-end force per
 # width 8.70, 17.12, 25.50, 32.05, 32.74, 39.34, 42.42, 47.67, 49.48, 54.25 kN/m at 2.5 … 25 mm,
 # above the 49 kPa case's (7.55 … 28.24 kN/m, same session) at every stage from 2.5 mm on.
+# Session 10, the paper's resolution (the command above, 20415b6, 1 thread: 38 min wall, 2188 s
+# CPU; 2 threads: 21.5 min wall): 36,264 spheres, porosity 0.391, consolidation converged in
+# 18,000 steps; 9.57, 17.22, 25.98, 30.96, 34.89 kN/m at 2.5 … 12.5 mm (16-33 % above the 49 kPa
+# case at 15×; the 30× figures above within 10 %). It stopped at 14.65 mm with a sphere squeezed
+# between the front end of the grid and the front wall (overlap limit): this file's grid starts
+# inside the box (origin x = 16.84 mm) and its end approaches the wall as it is pulled, where the
+# experiment's grid runs out through the wall to the clamp. docs/regression.md has the figures;
+# the fix (a lead through the wall) is not made yet, so the curves carry sand pressed between
+# the grid's end and the wall once the end is within a mean sphere diameter of it: from about
+# 7 mm of pull at 30× (12 mm at 15×).
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout
