@@ -3,7 +3,9 @@
 ///  - spheres ten times smaller and ten times larger than a facet;
 ///  - a steel grid (E = 210 GPa, physical masses): the DE step follows the FE bound;
 ///  - spheres at 5 m/s against a 1 mm thick member, over faces, edges and vertices, do not
-///    tunnel through it.
+///    tunnel through it;
+///  - an overlap past the limit (a very soft interface) stops the run with a message naming the
+///    sphere, the facet and, where one holds the sphere on the far side, the wall.
 /// Each run must stay finite and end in the state an independent argument predicts (the sphere
 /// at rest carrying its weight at Δ_N = m g / K_N; the fast spheres back on their side).
 #include <gtest/gtest.h>
@@ -144,55 +146,64 @@ TEST_F(CoupledStability, FastSpheresDoNotTunnelThroughAThinMember) {
   }
 }
 
-TEST_F(CoupledStability, AnOverlapPastTheLimitStopsTheRunNamingTheSphereAndFacet) {
-  // A sphere at 20 m/s onto a fixed block whose interface modulus is 10^-5 of the sand's:
-  // K_N = 2 r E_s E_i / (E_s + E_i) ≈ 5 N/m would need Δ_N = v √(m / K_N) ≈ 0.1 m ≫ r to stop
-  // m = 1.7e-4 kg, so the 50 % limit must trip within the first millimetres. The run must stop with the sphere's id, radius and
-  // the facet it presses on, instead of carrying on or passing the sphere through the block.
+namespace {
+
+/// Runs the spheres (and walls) of `dem` against a fixed 0.04 × 0.04 × 0.01 m block whose
+/// interface modulus is 10^-5 of the sand's, for at most `max_steps` FE steps; returns the
+/// message of the instability that stopped the run ("" when none did).
+std::string overlap_failure_on_soft_block(de::Solver& dem, int max_steps) {
   fe::Mesh mesh = box_mesh(2, 2, 1, Vec3::Zero(), Vec3(0.04, 0.04, 0.01));
   fe::RelaxationSolver block(mesh, fe::ElasticMaterial(2.8e9, 0.3));
   std::vector<Index> all(static_cast<std::size_t>(mesh.node_count()));
   for (Index n = 0; n < mesh.node_count(); ++n) all[static_cast<std::size_t>(n)] = n;
   block.constrain(all);
+  InterfaceMaterial soft;
+  soft.young_modulus = 1e3;
+  CoupledSolver coupled(dem, block, soft);
+  coupled.initialize();
+  try {
+    for (int s = 0; s < max_steps; ++s) coupled.step();
+  } catch (const fedem::InstabilityError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+de::Solver weightless_solver() {
   de::SolverSettings ds;
   ds.gravity = Vec3::Zero();
-  de::Solver one(ds);
+  return de::Solver(ds);
+}
+
+}  // namespace
+
+TEST_F(CoupledStability, AnOverlapPastTheLimitStopsTheRunNamingTheSphereAndFacet) {
+  // A sphere at 20 m/s onto the soft block: K_N = 2 r E_s E_i / (E_s + E_i) ≈ 5 N/m would need
+  // Δ_N = v √(m / K_N) ≈ 0.1 m ≫ r to stop m = 1.7e-4 kg, so the 50 % limit must trip within the
+  // first millimetres. The run must stop with the sphere's id, radius and the facet it presses
+  // on, instead of carrying on or passing the sphere through the block.
+  de::Solver one = weightless_solver();
   const int m = add_sand(one);
   const double r = 2.5e-3;
   one.particles().add(Vec3(0.013, 0.011, 0.01 + 1.05 * r), r, m, one.materials());
   one.particles().velocity[0] = Vec3(0, 0, -20);
-  InterfaceMaterial soft;
-  soft.young_modulus = 1e3;
-  CoupledSolver coupled(one, block, soft);
-  coupled.initialize();
-  std::string message;
-  try {
-    for (int s = 0; s < 20000; ++s) coupled.step();
-  } catch (const fedem::InstabilityError& e) {
-    message = e.what();
-  }
+  const std::string message = overlap_failure_on_soft_block(one, 20000);
   ASSERT_FALSE(message.empty()) << "the overlap limit never tripped";
   EXPECT_NE(message.find("% of the radius (limit 50 %)"), std::string::npos) << message;
   EXPECT_NE(message.find("Sphere id 0 (radius 2.5 mm"), std::string::npos) << message;
   EXPECT_NE(message.find("N on element "), std::string::npos) << message;
   EXPECT_NE(message.find("face normal ["), std::string::npos) << message;
   EXPECT_NE(message.find("interface modulus"), std::string::npos) << message;
+  EXPECT_EQ(message.find("pressed against wall"), std::string::npos) << message;
   EXPECT_TRUE(one.particles().position[0].allFinite());
 }
 
 TEST_F(CoupledStability, AnOverlapFailureNamesTheWallThatSqueezesTheSphere) {
-  // A lid moving down at 1 mm/s presses a sphere (moving with it, just touching it) into a
-  // block with a very soft interface (E_i = 10^-5 of the sand's): the soft facet spring pushes
-  // the sphere back against the lid all the way, so the facet overlap passes 50 % of the radius
-  // while the sphere touches the lid; the message must name the lid.
-  fe::Mesh mesh = box_mesh(2, 2, 1, Vec3::Zero(), Vec3(0.04, 0.04, 0.01));
-  fe::RelaxationSolver block(mesh, fe::ElasticMaterial(2.8e9, 0.3));
-  std::vector<Index> all(static_cast<std::size_t>(mesh.node_count()));
-  for (Index n = 0; n < mesh.node_count(); ++n) all[static_cast<std::size_t>(n)] = n;
-  block.constrain(all);
-  de::SolverSettings ds;
-  ds.gravity = Vec3::Zero();
-  de::Solver one(ds);
+  // A lid moving down at 1 mm/s presses a sphere (moving with it, just touching it) into the
+  // soft block: the soft facet spring pushes the sphere back against the lid all the way, so
+  // the facet overlap passes 50 % of the radius while the sphere touches the lid; the message
+  // must name the lid.
+  de::Solver one = weightless_solver();
   const int m = add_sand(one);
   const double r = 2.5e-3;
   one.particles().add(Vec3(0.013, 0.011, 0.01 + r), r, m, one.materials());
@@ -205,16 +216,7 @@ TEST_F(CoupledStability, AnOverlapFailureNamesTheWallThatSqueezesTheSphere) {
   lid.control = de::WallControl::kVelocity;
   lid.velocity = Vec3(0, 0, -1e-3);
   one.add_wall(lid);
-  InterfaceMaterial soft;
-  soft.young_modulus = 1e3;
-  CoupledSolver coupled(one, block, soft);
-  coupled.initialize();
-  std::string message;
-  try {
-    for (int s = 0; s < 400000; ++s) coupled.step();
-  } catch (const fedem::InstabilityError& e) {
-    message = e.what();
-  }
+  const std::string message = overlap_failure_on_soft_block(one, 400000);
   ASSERT_FALSE(message.empty()) << "the overlap limit never tripped";
   EXPECT_NE(message.find("Sphere id 0"), std::string::npos) << message;
   EXPECT_NE(message.find("pressed against wall 'lid'"), std::string::npos) << message;
