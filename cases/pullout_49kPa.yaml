@@ -64,9 +64,10 @@
 #
 # Session 10: the grid's front end is inside the box (origin x = 16.84 mm) and approaches the
 # front wall as it is pulled, where the experiment's grid runs out through the wall to the clamp.
-# Once the end face is within a mean sphere diameter of the wall (from about 7 mm of pull at 30×,
-# 12 mm at 15×) it presses sand against the wall, an artificial resistance in the curves past
-# there; at 93 kPa and 15× it crushed a sphere and stopped the run at 14.65 mm
+# While the end face is within a sphere diameter of the wall and inside the box it can press sand
+# against the wall, an artificial resistance: in this file's run (30×) 1-3 spheres lay within a radius of both
+# at the stage ends of 5-12.5 mm, none from 15 mm on (the end leaves the box at 16.84 mm); at
+# 15× the range starts at about 12 mm, and at 93 kPa it crushed a sphere and stopped the run at 14.65 mm
 # (cases/pullout_93kPa.yaml, docs/regression.md). The fix, a lead through the wall, is not made yet.
 run:
   time_step_safety: 0.3

@@ -37,9 +37,9 @@
 # between the front end of the grid and the front wall (overlap limit): this file's grid starts
 # inside the box (origin x = 16.84 mm) and its end approaches the wall as it is pulled, where the
 # experiment's grid runs out through the wall to the clamp. docs/regression.md has the figures;
-# the fix (a lead through the wall) is not made yet, so the curves carry sand pressed between
-# the grid's end and the wall once the end is within a mean sphere diameter of it: from about
-# 7 mm of pull at 30× (12 mm at 15×).
+# the fix (a lead through the wall) is not made yet, so the curves can carry sand pressed between
+# the grid's end and the wall while the end is within a sphere diameter of it and inside the box
+# (at 30× about 5-15 mm of pull, at 15× from about 12 mm to 16.84 mm, where the end leaves the box).
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout
