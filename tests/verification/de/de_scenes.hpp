@@ -49,6 +49,19 @@ inline void add_open_box(Solver& s, double lx, double ly, int floor_material, in
   s.add_wall(plane("y+", Vec3(0.0, ly, 0.0), -Vec3::UnitY(), side_material));
 }
 
+/// The thread tests' bed: sand and wall materials (E = 1 MPa), the 0.30 × 0.15 m open box and
+/// 3 × 24 × 48 spheres of radius 3 mm ± 50 µm (drawn from u, uniform in [−1, 1], with rng) on a
+/// 6 mm lattice; rng is left where the draws end.
+inline void add_small_sand_layer(Solver& s, std::mt19937_64& rng, std::uniform_real_distribution<double>& u) {
+  const int sand = s.materials().add(grain("sand", 1e6, 0.54, 0.1, 0.05, 0.1));
+  const int wall = s.materials().add(grain("wall", 1e6, 0.3));
+  add_open_box(s, 0.30, 0.15, sand, wall);
+  for (int iz = 0; iz < 3; ++iz)
+    for (int iy = 0; iy < 24; ++iy)
+      for (int ix = 0; ix < 48; ++ix)
+        s.particles().add(0.006 * Vec3(ix + 0.6, iy + 0.6, iz + 0.55), 0.003 + 5e-5 * u(rng), sand, s.materials());
+}
+
 /// Spheres with radii uniform in [r_lo, r_hi] on a jittered cubic lattice of spacing
 /// 2.1 r_hi filling [0, lx] × [0, ly] from z = 0 up, `count` in all; no two overlap and none
 /// crosses the box faces. Deterministic for a seed.

@@ -62,15 +62,9 @@ struct Bed {
 };
 void make_bed(Bed& b) {
   Solver& s = b.solver;
-  const int sand = s.materials().add(test::grain("sand", 1e6, 0.54, 0.1, 0.05, 0.1));
-  const int wall = s.materials().add(test::grain("wall", 1e6, 0.3));
-  test::add_open_box(s, 0.30, 0.15, sand, wall);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int iz = 0; iz < 3; ++iz)
-    for (int iy = 0; iy < 24; ++iy)
-      for (int ix = 0; ix < 48; ++ix)
-        s.particles().add(0.006 * Vec3(ix + 0.6, iy + 0.6, iz + 0.55), 0.003 + 5e-5 * u(rng), sand, s.materials());
+  test::add_small_sand_layer(s, rng, u);
   const auto n = static_cast<std::size_t>(s.particles().size());
   b.force.assign(n, Vec3::Zero());
   b.moment.assign(n, Vec3::Zero());

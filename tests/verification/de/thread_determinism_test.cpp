@@ -34,15 +34,9 @@ State run_bed(int threads, long steps) {
   fedem::set_thread_count(threads);
   SolverSettings st;
   Solver s(st);
-  const int sand = s.materials().add(test::grain("sand", 1e6, 0.54, 0.1, 0.05, 0.1));
-  const int wall = s.materials().add(test::grain("wall", 1e6, 0.3));
-  test::add_open_box(s, 0.30, 0.15, sand, wall);
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int iz = 0; iz < 3; ++iz)
-    for (int iy = 0; iy < 24; ++iy)
-      for (int ix = 0; ix < 48; ++ix)
-        s.particles().add(0.006 * Vec3(ix + 0.6, iy + 0.6, iz + 0.55), 0.003 + 5e-5 * u(rng), sand, s.materials());
+  test::add_small_sand_layer(s, rng, u);
   for (Index i = 0; i < s.particles().size(); ++i) {
     s.particles().velocity[static_cast<std::size_t>(i)] = 0.3 * Vec3(u(rng), u(rng), u(rng));
     s.particles().angular_velocity[static_cast<std::size_t>(i)] = 50.0 * Vec3(u(rng), u(rng), u(rng));
