@@ -117,6 +117,8 @@ fe:
     longitudinal_count: 2
     transverse_count: 19
     origin: [0.01684, 0, 0.0454]  # first transverse member 30 mm from the front wall (x = 0)
+    clamp_length: 0.03             # the rigid clamp runs out through the front wall (its end 13 mm outside):
+                                   # no sand can be caught between the grid's end and the wall
   clamp_set: clamp
 coupling:
   # n = 1, the paper's rule n <= floor(Δt_FE / Δt_DE) (§2.4): with the grid's physical masses its

@@ -45,6 +45,8 @@ fe:
     longitudinal_count: 2
     transverse_count: 6
     origin: [0.01684, 0, 0.0304]  # first transverse member 30 mm from the front wall (x = 0)
+    clamp_length: 0.03             # the rigid clamp runs out through the front wall (its end 13 mm outside):
+                                   # no sand can be caught between the grid's end and the wall
   clamp_set: clamp
 coupling:
   n_substeps: 1                 # as the full case (reasons there)

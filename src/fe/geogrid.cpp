@@ -32,16 +32,18 @@ void add_interval(Axis& axis, double end, int divisions, Span span, int member) 
 }
 
 /// Cuts [0, extent] for `count` members of plan width `band` centred in equal pitches, each inside
-/// a junction of size `junction` ≥ band. Gaps get `along` elements, end stubs proportionally fewer
-/// (at least one), bands `across`, flanges one.
-Axis make_axis(double extent, int count, double band, double junction, int across, int along) {
+/// a junction of size `junction` ≥ band, preceded by a lead [−lead, 0] (a gap interval; none when
+/// lead = 0). Gaps get `along` elements, end stubs and the lead proportionally fewer (at least
+/// one), bands `across`, flanges one.
+Axis make_axis(double extent, int count, double band, double junction, int across, int along, double lead = 0.0) {
   const double pitch = extent / count;
   const double gap = pitch - junction;
   Axis axis;
-  axis.coord.push_back(0.0);
   auto stub_divisions = [&](double len) {
     return std::max(1, static_cast<int>(std::lround(along * len / gap)));
   };
+  axis.coord.push_back(-lead);
+  if (lead > 0.0) add_interval(axis, 0.0, stub_divisions(lead), Span::kGap, -1);
   for (int i = 0; i < count; ++i) {
     const double centre = (i + 0.5) * pitch;
     const double j0 = centre - 0.5 * junction;
@@ -88,6 +90,7 @@ void GeogridParams::validate() const {
           "junctions overlap along x: junction_length (or transverse_width) must be below length / transverse_count");
   require(jw < width / longitudinal_count,
           "junctions overlap along y: junction_width (or longitudinal_width) must be below width / longitudinal_count");
+  require(std::isfinite(clamp_length) && clamp_length >= 0.0, "clamp_length must be zero or positive");
   require(elements_across >= 1, "elements_across must be at least 1");
   require(elements_along >= 1, "elements_along must be at least 1");
   require(elements_through_thickness >= 1, "elements_through_thickness must be at least 1");
@@ -154,7 +157,11 @@ double tensile_stiffness_estimate(const GeogridParams& params, double youngs_mod
 Mesh make_geogrid(const GeogridParams& params) {
   params.validate();
   const Axis ax = make_axis(params.length, params.transverse_count, params.transverse_width,
-                            junction_length_of(params), params.elements_across, params.elements_along);
+                            junction_length_of(params), params.elements_across, params.elements_along,
+                            params.clamp_length);
+  // Plan columns at local x ≤ 0: the front end face, and the whole rigid clamp lead when there is one.
+  const std::size_t clamp_columns =
+      static_cast<std::size_t>(std::find(ax.coord.begin(), ax.coord.end(), 0.0) - ax.coord.begin());
   const Axis ay = make_axis(params.width, params.longitudinal_count, params.longitudinal_width,
                             junction_width_of(params), params.elements_across, params.elements_along);
 
@@ -228,7 +235,7 @@ Mesh make_geogrid(const GeogridParams& params) {
   auto& clamp = mesh.node_sets["clamp"];
   auto& far_end = mesh.node_sets["far_end"];
   for (Index n = 0; n < mesh.node_count(); ++n) {
-    if (node_grid_x[static_cast<std::size_t>(n)] == 0) clamp.push_back(n);
+    if (node_grid_x[static_cast<std::size_t>(n)] <= clamp_columns) clamp.push_back(n);
     if (node_grid_x[static_cast<std::size_t>(n)] == nx) far_end.push_back(n);
   }
   std::vector<std::vector<Index>> member_nodes(static_cast<std::size_t>(n_l));

@@ -566,6 +566,7 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
       gp.junction_length = g["junction_length"].as<double>();
       gp.junction_width = g["junction_width"].as<double>();
       gp.junction_thickness = g["junction_thickness"].as<double>();
+      gp.clamp_length = g["clamp_length"].as<double>();
       gp.elements_across = g["elements_across"].as<int>();
       gp.elements_along = g["elements_along"].as<int>();
       gp.elements_through_thickness = g["elements_through_thickness"].as<int>();

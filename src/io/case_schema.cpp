@@ -186,6 +186,9 @@ std::vector<KeySpec> build_schema() {
   s.push_back(nonnegative("fe.geogrid.junction_length", D, "0", "m", "junction size along x; 0 = transverse_width"));
   s.push_back(nonnegative("fe.geogrid.junction_width", D, "0", "m", "junction size along y; 0 = longitudinal_width"));
   s.push_back(positive("fe.geogrid.junction_thickness", D, "0.76e-3", "m", "junction thickness"));
+  s.push_back(nonnegative("fe.geogrid.clamp_length", D, "0", "m",
+                          "rigid clamp lead ahead of the front end (local x from -clamp_length to 0), its nodes in "
+                          "the clamp set: lets the grid run out through a wall; 0 = none"));
   s.push_back(integer("fe.geogrid.elements_across", D, "1", 1, 1000, "elements across a rib width"));
   s.push_back(integer("fe.geogrid.elements_along", D, "4", 1, 1000, "elements along a rib segment"));
   s.push_back(integer("fe.geogrid.elements_through_thickness", D, "1", 1, 1000, "elements through a thickness"));

@@ -4,6 +4,7 @@
 ///
 /// Local frame of the grid (before placement):
 ///   x ∈ [0, length]  along the longitudinal members (the pull direction); x = 0 is the clamp end
+///                    (the mesh starts at x = −clamp_length when there is a clamp lead)
 ///   y ∈ [0, width]   across the grid, along the transverse members
 ///   z               through the thickness, z = 0 on the mid-plane
 ///
@@ -16,6 +17,15 @@
 ///
 /// Pulling the grid out of the soil moves the clamp towards −x (away from the grid), which puts
 /// the longitudinal members in tension.
+///
+/// Clamp lead (clamp_length > 0): the longitudinal members continue ahead of the front end over
+/// x ∈ [−clamp_length, 0], and every node there belongs to the clamp node set, so the lead moves as
+/// one rigid body with the clamp (the paper's "non-deformable clamp", §3.1). A pullout grid whose
+/// front end lies inside the box uses it to run through the front wall as the specimen does in the
+/// experiment: without it the end face approaches the wall as it is pulled and can crush the sand
+/// caught between them. The lead carries the sand's friction on its faces into the clamp force
+/// (the reaction of the clamp nodes) and is left out of `length`, of the nominal strain and of
+/// tensile_stiffness_estimate.
 ///
 /// Members are evenly pitched and centred in their pitch: longitudinal member j sits at
 /// y_j = (j + ½) width / n_L and transverse member i at x_i = (i + ½) length / n_T, so the
@@ -58,6 +68,9 @@ struct GeogridParams {
   double junction_length = 0.0;
   double junction_width = 0.0;
   double junction_thickness = 0.76e-3;  ///< thickness (along z) of a junction [m]
+  /// Length of the rigid clamp lead ahead of the front end, local x ∈ [−clamp_length, 0] [m];
+  /// 0 = none, the clamp holds the end face x = 0 only. See the header comment.
+  double clamp_length = 0.0;
   int elements_across = 1;              ///< elements across a rib width (and a junction)
   int elements_along = 4;               ///< elements along a rib segment between two junctions
   int elements_through_thickness = 1;   ///< elements in each slab between thickness levels
@@ -94,7 +107,8 @@ double tensile_stiffness_estimate(const GeogridParams& params, double youngs_mod
 /// Builds the grid mesh. Every element carries a MemberTag and a member_index: the longitudinal
 /// member j, the transverse member i, or for a junction the junction number i·n_L + j.
 /// Element sets: "longitudinal", "transverse", "junction". Node sets:
-///   "clamp"   all nodes on x = 0 (the front end, where the clamp holds the grid)
+///   "clamp"   all nodes at x ≤ 0: the front end face x = 0, where the clamp holds the grid,
+///             and every node of the clamp lead when clamp_length > 0
 ///   "far_end" all nodes on x = length
 ///   "longitudinal_<j>" all nodes of the elements of longitudinal member j (profiles, Fig. 6)
 /// Node sets and elements are in ascending id order. The result passes Mesh::validate().

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -172,6 +173,42 @@ TEST(Geogrid, ClampAndFarEndNodeSetsAreTheEndFaces) {
   }
 }
 
+// A clamp lead continues each longitudinal member ahead of x = 0 over [−clamp_length, 0]: rib
+// elements of that member (cut like an end stub: round(4 × 30 / 21.77) = 6 along), every one of
+// whose nodes is in the clamp set; the mesh at x ≥ 0 is the lead-less one.
+TEST(Geogrid, ClampLeadExtendsTheLongitudinalMembersIntoTheClampSet) {
+  const GeogridParams plain = pullout_ss1_geogrid();
+  GeogridParams p = plain;
+  p.clamp_length = 0.03;
+  const Mesh a = make_geogrid(plain);
+  const Mesh m = make_geogrid(p);
+  EXPECT_NO_THROW(m.validate());
+  EXPECT_EQ(m.element_count(), a.element_count() + 8 * 6);
+  EXPECT_EQ(m.node_count(), a.node_count() + 8 * 6 * 4);
+  double x_min = 0.0;
+  for (const Vec3& x : m.nodes) x_min = std::min(x_min, x.x());
+  EXPECT_NEAR(x_min, -0.03, 1e-15);
+  std::set<Index> clamp(m.node_sets.at("clamp").begin(), m.node_sets.at("clamp").end());
+  for (Index n = 0; n < m.node_count(); ++n)
+    EXPECT_EQ(clamp.count(n) == 1, m.nodes[static_cast<std::size_t>(n)].x() <= 1e-12) << "node " << n;
+  EXPECT_EQ(clamp.size(), a.node_sets.at("clamp").size() + 8u * 6u * 4u);
+  EXPECT_EQ(m.node_sets.at("far_end").size(), a.node_sets.at("far_end").size());
+  for (Index n : m.node_sets.at("far_end")) EXPECT_NEAR(m.nodes[static_cast<std::size_t>(n)].x(), p.length, 1e-12);
+  std::size_t lead_elements = 0;
+  for (Index e = 0; e < m.element_count(); ++e) {
+    const auto es = static_cast<std::size_t>(e);
+    Vec3 centre = Vec3::Zero();
+    for (Index n : m.elements[es]) centre += m.nodes[static_cast<std::size_t>(n)] / 8.0;
+    if (centre.x() > 0.0) continue;
+    ++lead_elements;
+    EXPECT_EQ(m.member[es], MemberTag::kLongitudinal);
+    const int j = m.member_index[es];
+    EXPECT_LE(std::abs(centre.y() - longitudinal_member_y(p, j)), 0.5 * p.longitudinal_width);
+    for (Index n : m.elements[es]) EXPECT_EQ(clamp.count(n), 1u);
+  }
+  EXPECT_EQ(lead_elements, 8u * 6u);
+}
+
 // The bearing faces of Eq. 13 are the ±x faces of transverse members: each transverse member
 // has two of them per element along y (7 gaps × 4 elements + 2 stubs × 2 elements).
 TEST(Geogrid, ExteriorFacesCarryTheirElementsTag) {
@@ -242,6 +279,9 @@ TEST(Geogrid, RejectsBadParameters) {
   p = pullout_ss1_geogrid();
   p.elements_along = 0;
   expect_error(p, "elements_along");
+  p = pullout_ss1_geogrid();
+  p.clamp_length = -1e-3;
+  expect_error(p, "clamp_length");
 }
 
 }  // namespace

@@ -197,6 +197,43 @@ TEST(TensileIndex, SectionForcesCarryTheClampReaction) {
   EXPECT_NO_THROW((void)member_section_force(model, r.u, 0, off_plane, SectionForceMethod::kGaussStress));
 }
 
+// A clamp lead (GeogridParams::clamp_length) is part of the rigid clamp: its nodes are all held,
+// so it neither stretches nor changes the grid's response. Against the same pull without a lead
+// (a separate direct solve on a mesh with 32 fewer elements), every node at x ≥ 0 moves the same
+// to round-off, the lead moves as one body with the clamp, and J is unchanged.
+TEST(TensileIndex, ClampLeadIsRigidAndLeavesTheResponseUnchanged) {
+  const GeogridParams plain = pullout_ss1_geogrid();
+  GeogridParams lead = plain;
+  lead.clamp_length = 0.03;
+  const ElasticMaterial material(2.8e9, 0.3);
+  const TensileResult a = pull(plain, material, 0.03);
+  const TensileResult b = pull(lead, material, 0.03);
+  ASSERT_GT(b.mesh.element_count(), a.mesh.element_count());
+  EXPECT_NEAR(b.stiffness, a.stiffness, 1e-9 * a.stiffness);
+  EXPECT_LT(free_residual(b), 1e-9);
+  EXPECT_NEAR(b.far_force, b.clamp_force, 1e-9 * b.clamp_force);
+  // Nodes at x ≥ 0 in both meshes, matched by position (the x ≥ 0 part is the same mesh).
+  const double clamp_u = -0.03 * plain.length;
+  std::size_t matched = 0, in_lead = 0;
+  for (Index nb = 0; nb < b.mesh.node_count(); ++nb) {
+    const Vec3& xb = b.mesh.nodes[static_cast<std::size_t>(nb)];
+    if (xb.x() < -1e-12) {
+      ++in_lead;
+      EXPECT_NEAR(b.u(3 * nb), clamp_u, 1e-15);
+      EXPECT_EQ(b.u.segment<2>(3 * nb + 1).norm(), 0.0);
+      continue;
+    }
+    for (Index na = 0; na < a.mesh.node_count(); ++na) {
+      if ((a.mesh.nodes[static_cast<std::size_t>(na)] - xb).norm() > 1e-12) continue;
+      EXPECT_LT((b.u.segment<3>(3 * nb) - a.u.segment<3>(3 * na)).norm(), 1e-9 * std::abs(clamp_u));
+      ++matched;
+      break;
+    }
+  }
+  EXPECT_EQ(matched, static_cast<std::size_t>(a.mesh.node_count()));
+  EXPECT_GT(in_lead, 0u);
+}
+
 // The profile of u_x along a member runs from the clamp displacement to zero, monotonically, and
 // is close to the uniform-strain line U (1 − x / L): the junctions stiffen it locally, and the
 // largest departure measured is 0.32 % of U, so a 0.5 % band.
