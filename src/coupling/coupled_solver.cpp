@@ -233,6 +233,7 @@ const char* member_name(fe::MemberTag t) {
     case fe::MemberTag::kLongitudinal: return "longitudinal member";
     case fe::MemberTag::kTransverse: return "transverse member";
     case fe::MemberTag::kJunction: return "junction";
+    case fe::MemberTag::kClamp: return "clamp lead";
     case fe::MemberTag::kNone: break;
   }
   return nullptr;

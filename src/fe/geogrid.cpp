@@ -211,7 +211,7 @@ Mesh make_geogrid(const GeogridParams& params) {
         index = ax.member[i] * n_l + ay.member[j];
         thickness = params.junction_thickness;
       } else if (sx == Span::kGap && sy == Span::kBand) {
-        tag = MemberTag::kLongitudinal;
+        tag = i < clamp_columns ? MemberTag::kClamp : MemberTag::kLongitudinal;
         index = ay.member[j];
         thickness = params.longitudinal_thickness;
       } else if (sx == Span::kBand && sy == Span::kGap) {
@@ -242,6 +242,7 @@ Mesh make_geogrid(const GeogridParams& params) {
   auto& set_l = mesh.element_sets["longitudinal"];
   auto& set_t = mesh.element_sets["transverse"];
   auto& set_j = mesh.element_sets["junction"];
+  std::vector<Index> set_c;
   for (Index e = 0; e < mesh.element_count(); ++e) {
     const auto es = static_cast<std::size_t>(e);
     switch (mesh.member[es]) {
@@ -253,9 +254,11 @@ Mesh make_geogrid(const GeogridParams& params) {
       }
       case MemberTag::kTransverse: set_t.push_back(e); break;
       case MemberTag::kJunction: set_j.push_back(e); break;
+      case MemberTag::kClamp: set_c.push_back(e); break;
       case MemberTag::kNone: break;
     }
   }
+  if (!set_c.empty()) mesh.element_sets["clamp_lead"] = std::move(set_c);
   for (int j = 0; j < n_l; ++j) {
     auto& nodes = member_nodes[static_cast<std::size_t>(j)];
     std::sort(nodes.begin(), nodes.end());

@@ -23,9 +23,11 @@
 /// one rigid body with the clamp (the paper's "non-deformable clamp", §3.1). A pullout grid whose
 /// front end lies inside the box uses it to run through the front wall as the specimen does in the
 /// experiment: without it the end face approaches the wall as it is pulled and can crush the sand
-/// caught between them. The lead carries the sand's friction on its faces into the clamp force
-/// (the reaction of the clamp nodes) and is left out of `length`, of the nominal strain and of
-/// tensile_stiffness_estimate.
+/// caught between them. Its elements are tagged MemberTag::kClamp (member_index: the longitudinal
+/// member they continue) and listed in the element set "clamp_lead", so section forces, member
+/// profiles and the "longitudinal" sets see the grid only. The sand's friction on the lead's faces
+/// is part of the clamp force (the reaction of the clamp nodes) and of the frictional resistance;
+/// the lead is left out of `length`, of the nominal strain and of tensile_stiffness_estimate.
 ///
 /// Members are evenly pitched and centred in their pitch: longitudinal member j sits at
 /// y_j = (j + ½) width / n_L and transverse member i at x_i = (i + ½) length / n_T, so the
@@ -111,6 +113,7 @@ double tensile_stiffness_estimate(const GeogridParams& params, double youngs_mod
 ///             and every node of the clamp lead when clamp_length > 0
 ///   "far_end" all nodes on x = length
 ///   "longitudinal_<j>" all nodes of the elements of longitudinal member j (profiles, Fig. 6)
+/// and, with a clamp lead, the element set "clamp_lead".
 /// Node sets and elements are in ascending id order. The result passes Mesh::validate().
 Mesh make_geogrid(const GeogridParams& params);
 

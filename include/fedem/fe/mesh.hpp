@@ -35,8 +35,9 @@ using QuadFace = std::array<Index, 4>;
 inline constexpr std::array<std::array<int, 4>, 6> kHex8Faces{{
     {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
 
-/// Geogrid member an element belongs to (the pullout split of Eq. 13 needs it).
-enum class MemberTag : int { kNone = 0, kLongitudinal = 1, kTransverse = 2, kJunction = 3 };
+/// Geogrid member an element belongs to (the pullout split of Eq. 13 needs it). kClamp: the rigid
+/// clamp lead ahead of a grid's front end (fedem/fe/geogrid.hpp), held by the clamp, not a member.
+enum class MemberTag : int { kNone = 0, kLongitudinal = 1, kTransverse = 2, kJunction = 3, kClamp = 4 };
 
 struct Mesh {
   std::vector<Vec3> nodes;            ///< reference coordinates [m]

@@ -50,7 +50,8 @@ TEST(Geogrid, PulloutPresetMatchesThePapersDescription) {
       case MemberTag::kLongitudinal: longitudinal.insert(m.member_index[es]); break;
       case MemberTag::kTransverse: transverse.insert(m.member_index[es]); break;
       case MemberTag::kJunction: junction.insert(m.member_index[es]); break;
-      case MemberTag::kNone: ADD_FAILURE() << "untagged element " << e;
+      case MemberTag::kNone: ADD_FAILURE() << "untagged element " << e; break;
+      case MemberTag::kClamp: ADD_FAILURE() << "clamp lead element " << e << " without a lead"; break;
     }
   }
   EXPECT_EQ(longitudinal.size(), 8u);
@@ -174,8 +175,9 @@ TEST(Geogrid, ClampAndFarEndNodeSetsAreTheEndFaces) {
 }
 
 // A clamp lead continues each longitudinal member ahead of x = 0 over [−clamp_length, 0]: rib
-// elements of that member (cut like an end stub: round(4 × 30 / 21.77) = 6 along), every one of
-// whose nodes is in the clamp set; the mesh at x ≥ 0 is the lead-less one.
+// elements cut like an end stub (round(4 × 30 / 21.77) = 6 along), tagged as the clamp's with the
+// index of the member they continue, every one of whose nodes is in the clamp set; the mesh at
+// x ≥ 0 is the lead-less one.
 TEST(Geogrid, ClampLeadExtendsTheLongitudinalMembersIntoTheClampSet) {
   const GeogridParams plain = pullout_ss1_geogrid();
   GeogridParams p = plain;
@@ -201,12 +203,18 @@ TEST(Geogrid, ClampLeadExtendsTheLongitudinalMembersIntoTheClampSet) {
     for (Index n : m.elements[es]) centre += m.nodes[static_cast<std::size_t>(n)] / 8.0;
     if (centre.x() > 0.0) continue;
     ++lead_elements;
-    EXPECT_EQ(m.member[es], MemberTag::kLongitudinal);
+    EXPECT_EQ(m.member[es], MemberTag::kClamp);
     const int j = m.member_index[es];
     EXPECT_LE(std::abs(centre.y() - longitudinal_member_y(p, j)), 0.5 * p.longitudinal_width);
     for (Index n : m.elements[es]) EXPECT_EQ(clamp.count(n), 1u);
   }
   EXPECT_EQ(lead_elements, 8u * 6u);
+  EXPECT_EQ(m.element_sets.at("clamp_lead").size(), lead_elements);
+  EXPECT_EQ(m.element_sets.at("longitudinal").size(), a.element_sets.at("longitudinal").size());
+  // The member node sets hold the grid's nodes only: the lead's are not in them.
+  for (int j = 0; j < 8; ++j)
+    for (Index n : m.node_sets.at("longitudinal_" + std::to_string(j)))
+      EXPECT_GE(m.nodes[static_cast<std::size_t>(n)].x(), -1e-12);
 }
 
 // The bearing faces of Eq. 13 are the ±x faces of transverse members: each transverse member
