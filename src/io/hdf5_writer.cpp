@@ -278,6 +278,13 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
       detail::write_doubles(mg.get(), "displacement", disp.data(), nn, 3);
       detail::write_ints(mg.get(), "connectivity", conn.data(), ne, 8);
       detail::write_doubles(mg.get(), "stress", stress.data(), ne, 6);
+      // The same components one dataset each, for the XDMF companion (xdmf_writer.hpp: readers
+      // do not agree on the order of a 6-component tensor).
+      std::vector<double> component(ne);
+      for (std::size_t k = 0; k < kStressComponentNames.size(); ++k) {
+        for (std::size_t e = 0; e < ne; ++e) component[e] = stress[6 * e + k];
+        detail::write_doubles(mg.get(), kStressComponentNames[k], component.data(), ne);
+      }
       x.nodes = static_cast<long>(nn);
       x.elements = static_cast<long>(ne);
     }

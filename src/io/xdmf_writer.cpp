@@ -67,10 +67,13 @@ std::string xdmf_text(const std::string& h5, const std::vector<XdmfSnapshot>& sn
       o << "          </Geometry>\n"
         << "          <Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">\n";
       item(o, n + " 3", "Float", 8, g + "displacement");
-      o << "          </Attribute>\n"
-        << "          <Attribute Name=\"stress\" AttributeType=\"Tensor6\" Center=\"Cell\">\n";
-      item(o, e + " 6", "Float", 8, g + "stress");
-      o << "          </Attribute>\n        </Grid>\n";
+      o << "          </Attribute>\n";
+      for (const char* a : kStressComponentNames) {
+        o << "          <Attribute Name=\"" << a << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+        item(o, e, "Float", 8, g + a);
+        o << "          </Attribute>\n";
+      }
+      o << "        </Grid>\n";
     }
     o << "      </Grid>\n";
   }

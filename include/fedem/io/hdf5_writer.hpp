@@ -12,8 +12,12 @@
 ///   /snapshots/stage_NNN   attributes name, stage, time; at a stage end:
 ///       particles/position, displacement, velocity (N×3 float64 [m], [m], [m/s]), radius (N)
 ///       mesh/position (deformed), displacement (M×3 [m]), connectivity (E×8 int64),
-///            stress (E×6 [Pa], Voigt xx yy zz yz xz xy, mean of the 8 Gauss points)
-///   /profiles/<name>/stage_NNN  s (K [m]), position (K×3 reference [m]), displacement (K×3 [m])
+///            stress (E×6 [Pa], Voigt xx yy zz yz xz xy, mean of the 8 Gauss points), and the
+///            same columns one dataset each: stress_xx, stress_yy, stress_zz, stress_yz,
+///            stress_xz, stress_xy (E [Pa]; the XDMF companion's cell attributes)
+///   /profiles/<name>/stage_NNN  s (K [m]), position (K×3 reference [m]), displacement (K×3 [m]),
+///                          tension (K [N], quantity: tension; NaN where the node plane cuts no
+///                          longitudinal member, e.g. at s < 0 on a rigid clamp lead)
 ///   /summary               attributes wall_seconds, cpu_seconds, particles, elements, de_steps,
 ///                          fe_steps, stages, converged; errors/<reference> with attributes
 ///                          rms_abs, max_abs, rms_rel, max_rel, points; footing cases also

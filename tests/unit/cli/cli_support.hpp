@@ -90,4 +90,19 @@ inline std::string small_de_case(long settle_steps = 20000, long press_steps = 3
   return c.str();
 }
 
+/// A small grid (2 × 3 members on 0.1 × 0.06 m) pulled in two clamp increments.
+inline std::string small_tensile_case(const std::string& references = "") {
+  return "materials:\n"
+         "  structure: {young_modulus: 1.0e9, poisson_ratio: 0.3}\n"
+         "fe:\n"
+         "  mesh: geogrid\n"
+         "  geogrid: {length: 0.1, width: 0.06, longitudinal_count: 2, transverse_count: 3, elements_along: 2}\n"
+         "  fixed: [{set: far_end}]\n"
+         "stages:\n"
+         "  - {name: a, clamp: {velocity: 1.0e-5, displacement: 5.0e-4, direction: [-1, 0, 0]}, limits: {max_steps: 50000}}\n"
+         "  - {name: b, clamp: {velocity: 1.0e-5, displacement: 5.0e-4, direction: [-1, 0, 0]}, limits: {max_steps: 50000}}\n"
+         "outputs: {every_steps: 20, snapshots: false}\n" +
+         references;
+}
+
 }  // namespace fedem::test

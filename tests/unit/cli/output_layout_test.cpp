@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <regex>
 #include <vector>
@@ -16,6 +18,7 @@ using fedem::test::read_file;
 using fedem::test::run_fedem;
 using fedem::test::ScratchDir;
 using fedem::test::small_de_case;
+using fedem::test::small_tensile_case;
 using fedem::test::write_file;
 
 std::string string_attribute(hid_t loc, const char* name) {
@@ -169,6 +172,63 @@ TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
     ASSERT_TRUE(std::filesystem::exists(dir.file(png))) << png;
     EXPECT_EQ(read_file(dir.file(png)).substr(1, 3), "PNG") << png;
   }
+}
+
+std::vector<double> read_doubles(hid_t file, const std::string& path) {
+  std::vector<double> v;
+  std::size_t n = 1;
+  for (hsize_t d : dims_of(file, path)) n *= d;
+  const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  if (d < 0) return v;
+  v.resize(n);
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(d);
+  return v;
+}
+
+// An FE run's snapshots: the element stress as the E×6 Voigt table and as one dataset per
+// component (the XDMF companion's cell attributes), column for column the same values; the XDMF
+// names only datasets that exist, with their sizes.
+TEST(OutputLayout, MeshStressComponentsAndTheirXdmfAttributes) {
+  ScratchDir dir;
+  write_file(dir.file("case.yaml"), small_tensile_case());
+  const auto r = run_fedem(dir.path().string(), "case.yaml -o out.h5 -q --set outputs.snapshots=true");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const hid_t f = H5Fopen(dir.file("out.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::string mesh = "/snapshots/stage_001/mesh/";
+  const auto dims = dims_of(f, mesh + "stress");
+  ASSERT_EQ(dims.size(), 2u);
+  ASSERT_EQ(dims[1], 6u);
+  const std::vector<double> voigt = read_doubles(f, mesh + "stress");
+  double largest = 0.0;
+  const char* names[] = {"stress_xx", "stress_yy", "stress_zz", "stress_yz", "stress_xz", "stress_xy"};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const std::vector<double> column = read_doubles(f, mesh + names[k]);
+    ASSERT_EQ(column.size(), dims[0]) << names[k];
+    for (std::size_t e = 0; e < dims[0]; ++e) {
+      EXPECT_EQ(column[e], voigt[6 * e + k]) << names[k] << " element " << e;
+      largest = std::max(largest, std::abs(column[e]));
+    }
+  }
+  EXPECT_GT(largest, 0.0);  // the pulled grid is stressed
+  const std::string xmf = read_file(dir.file("out.xmf"));
+  std::string why;
+  EXPECT_TRUE(well_formed(xmf, why)) << why;
+  const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
+  int items = 0;
+  for (auto it = std::sregex_iterator(xmf.begin(), xmf.end(), item); it != std::sregex_iterator(); ++it, ++items) {
+    const auto d = dims_of(f, (*it)[3]);
+    ASSERT_FALSE(d.empty()) << "XDMF names a missing dataset " << (*it)[3];
+    std::string stated;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      if (k > 0) stated += ' ';
+      stated += std::to_string(d[k]);
+    }
+    EXPECT_EQ((*it)[1], stated) << (*it)[3];
+  }
+  EXPECT_EQ(items, 2 * (3 + 6));  // two snapshots × (connectivity, geometry, displacement, 6 stresses)
+  H5Fclose(f);
 }
 
 }  // namespace
