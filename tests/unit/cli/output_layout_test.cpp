@@ -82,6 +82,39 @@ bool well_formed(const std::string& xml, std::string& why) {
   return true;
 }
 
+/// Checks that `xmf` is well-formed and that each of its HDF DataItems names a dataset of out.h5
+/// (open as `file`) with the dimensions it states; returns how many DataItems it has.
+int checked_xdmf_items(hid_t file, const std::string& xmf) {
+  std::string why;
+  EXPECT_TRUE(well_formed(xmf, why)) << why;
+  const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
+  int items = 0;
+  for (auto it = std::sregex_iterator(xmf.begin(), xmf.end(), item); it != std::sregex_iterator(); ++it, ++items) {
+    EXPECT_EQ((*it)[2], "out.h5");
+    const auto dims = dims_of(file, (*it)[3]);
+    EXPECT_FALSE(dims.empty()) << "XDMF names a missing dataset " << (*it)[3];
+    std::string stated;
+    for (std::size_t k = 0; k < dims.size(); ++k) {
+      if (k > 0) stated += ' ';
+      stated += std::to_string(dims[k]);
+    }
+    EXPECT_EQ((*it)[1], stated) << (*it)[3];
+  }
+  return items;
+}
+
+std::vector<double> read_doubles(hid_t file, const std::string& path) {
+  std::vector<double> v;
+  std::size_t n = 1;
+  for (hsize_t d : dims_of(file, path)) n *= d;
+  const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  if (d < 0) return v;
+  v.resize(n);
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(d);
+  return v;
+}
+
 TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
   ScratchDir dir;
   const std::string case_text = small_de_case(4000, 4000);
@@ -134,20 +167,7 @@ TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
   H5Gclose(sg);
 
   // XDMF: well-formed; every DataItem names a dataset of out.h5 with the stated dimensions.
-  const std::string xmf = read_file(dir.file("out.xmf"));
-  std::string why;
-  EXPECT_TRUE(well_formed(xmf, why)) << why;
-  const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
-  int items = 0;
-  for (auto it = std::sregex_iterator(xmf.begin(), xmf.end(), item); it != std::sregex_iterator(); ++it, ++items) {
-    EXPECT_EQ((*it)[2], "out.h5");
-    const auto dims = dims_of(f, (*it)[3]);
-    ASSERT_FALSE(dims.empty()) << "XDMF names a missing dataset " << (*it)[3];
-    std::string stated;
-    for (std::size_t k = 0; k < dims.size(); ++k) stated += (k ? " " : "") + std::to_string(dims[k]);
-    EXPECT_EQ((*it)[1], stated) << (*it)[3];
-  }
-  EXPECT_EQ(items, 2 * 4);  // two snapshots × (geometry, radius, displacement, velocity)
+  EXPECT_EQ(checked_xdmf_items(f, read_file(dir.file("out.xmf"))), 2 * 4);  // 2 snapshots × (geometry, radius, displacement, velocity)
   H5Fclose(f);
 
   // The same layout through h5py, when Debian's python3 has it.
@@ -172,18 +192,6 @@ TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
     ASSERT_TRUE(std::filesystem::exists(dir.file(png))) << png;
     EXPECT_EQ(read_file(dir.file(png)).substr(1, 3), "PNG") << png;
   }
-}
-
-std::vector<double> read_doubles(hid_t file, const std::string& path) {
-  std::vector<double> v;
-  std::size_t n = 1;
-  for (hsize_t d : dims_of(file, path)) n *= d;
-  const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
-  if (d < 0) return v;
-  v.resize(n);
-  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-  H5Dclose(d);
-  return v;
 }
 
 // An FE run's snapshots: the element stress as the E×6 Voigt table and as one dataset per
@@ -212,22 +220,8 @@ TEST(OutputLayout, MeshStressComponentsAndTheirXdmfAttributes) {
     }
   }
   EXPECT_GT(largest, 0.0);  // the pulled grid is stressed
-  const std::string xmf = read_file(dir.file("out.xmf"));
-  std::string why;
-  EXPECT_TRUE(well_formed(xmf, why)) << why;
-  const std::regex item("<DataItem Dimensions=\"([0-9 ]+)\"[^>]*Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
-  int items = 0;
-  for (auto it = std::sregex_iterator(xmf.begin(), xmf.end(), item); it != std::sregex_iterator(); ++it, ++items) {
-    const auto d = dims_of(f, (*it)[3]);
-    ASSERT_FALSE(d.empty()) << "XDMF names a missing dataset " << (*it)[3];
-    std::string stated;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-      if (k > 0) stated += ' ';
-      stated += std::to_string(d[k]);
-    }
-    EXPECT_EQ((*it)[1], stated) << (*it)[3];
-  }
-  EXPECT_EQ(items, 2 * (3 + 6));  // two snapshots × (connectivity, geometry, displacement, 6 stresses)
+  // 2 snapshots × (connectivity, geometry, displacement, 6 stress components)
+  EXPECT_EQ(checked_xdmf_items(f, read_file(dir.file("out.xmf"))), 2 * (3 + 6));
   H5Fclose(f);
 }
 
