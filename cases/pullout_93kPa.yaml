@@ -178,3 +178,9 @@ outputs:
   every_steps: 2000
   profiles:                     # Figs. 6 and 7: along longitudinal member 0
     - {name: member0, point: [0.01684, 0.01875, 0.0454], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
+references:
+  # This case at the paper's resolution (15× D50, the command in the file's header; session 11,
+  # with the clamp lead): the error of a run at this file's 30× against it is the up-scaling
+  # error (reported, not checked).
+  - {name: paper_resolution, file: reference/pullout_93kPa_15xD50.csv, x: clamp_displacement, y: clamp_force_per_width,
+     model_points: stage_ends}
