@@ -30,7 +30,7 @@
 # at 0.425: the slabs above and below the grid are 9 diameters thick there against 4.5 here;
 # all 11 stages converged, the consolidation in 24,000 steps. Stage-end force per width 8.10,
 # 14.85, 21.84, 25.73, 26.14, 21.67, 21.73, 22.50, 24.47, 26.36 kN/m at 2.5 … 25 mm (peak
-# 26.1 kN/m at 12.5 mm): cases/reference/pullout_49kPa_15xD50.csv, the reference this case names.
+# 26.1 kN/m at 12.5 mm): the reference this case named until session 11 (without the clamp lead).
 # This file as is against it (session 9, c81cdc1, `fedem-run cases/pullout_49kPa.yaml --threads
 # 1`, cpu 0, load 2.3-3.9): 4494 spheres, 351 s wall, 312 s CPU; 7.55, 14.83, 21.69, 26.56,
 # 26.90, 27.35, 29.19, 25.53, 27.14, 28.24 kN/m: within 7 % of the paper resolution up to the
@@ -62,13 +62,23 @@
 # would have ended those holds after 52,000, 22,000 and 28,000 steps at forces 6 %, 2 % and 3 %
 # above the 100,000-step ones; before the peak every hold ends on the residual first.
 #
-# Session 10: the grid's front end is inside the box (origin x = 16.84 mm) and approaches the
-# front wall as it is pulled, where the experiment's grid runs out through the wall to the clamp.
-# While the end face is within a sphere diameter of the wall and inside the box it can press sand
-# against the wall, an artificial resistance: in this file's run (30×) 1-3 spheres lay within a radius of both
-# at the stage ends of 5-12.5 mm, none from 15 mm on (the end leaves the box at 16.84 mm); at
-# 15× the range starts at about 12 mm, and at 93 kPa it crushed a sphere and stopped the run at 14.65 mm
-# (cases/pullout_93kPa.yaml, docs/regression.md). The fix, a lead through the wall, is not made yet.
+# Session 11: the clamp lead (fe.geogrid.clamp_length below). The grid's front end is inside the
+# box, at origin x = 16.84 mm. Clamped there, the end face approached the front wall as it was
+# pulled and pressed sand against it; at 15× and 93 kPa it crushed a sphere and stopped the run
+# (session 10, docs/regression.md). The longitudinal members now continue 30 mm ahead of the end,
+# out through the wall, and the clamp holds the whole lead rigidly (the paper's "non-deformable
+# clamp", docs/geogrid.md). The clamp displacement is still the displacement of the grid's front
+# end. This file's run with the lead (2e209a7, `fedem-run cases/pullout_49kPa.yaml --threads 1`,
+# one core, the other busy): 288 s CPU, 4492 spheres, all 11 stages converged; 7.51, 14.59,
+# 20.97, 26.00, 25.50, 26.62, 28.76, 23.68, 25.91, 28.22 kN/m at 2.5 … 25 mm (−7.2 % to −0.1 %
+# from the session-9 figures above). Against the paper-resolution reference of session 11: max
+# rel 0.217, RMS rel 0.089, within 3.1 % of the largest force up to 12.5 mm, and +17.5 / +21.7 %
+# at 15 / 17.5 mm.
+# The paper resolution with the lead (session 11, 2e209a7, the command above with --threads 1,
+# one core; the 93 kPa case ran on the other): 64.5 min wall, 3453 s CPU, 36,253 spheres at
+# porosity 0.391, all 11 stages converged; 7.33, 13.86, 20.93, 26.87, 24.95, 21.68, 22.65,
+# 23.08, 23.58, 28.24 kN/m (peak 26.9 at 10 mm). This is now cases/reference/pullout_49kPa_15xD50.csv.
+# It differs from the session-9 curve by at most 7.1 % of its largest force.
 run:
   time_step_safety: 0.3
   local_damping: 0.2            # Table 1
@@ -217,7 +227,8 @@ stages:
     check_every: 1000
 outputs:
   every_steps: 2000
-  profiles:                     # Figs. 6 and 7: along longitudinal member 0
+  profiles:                     # Figs. 6 and 7: along longitudinal member 0 (points at s < 0 are
+                                # the rigid clamp lead: the clamp's displacement, tension NaN)
     - {name: member0, point: [0.01684, 0.01875, 0.0454], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
 references:
   # This case at the paper's resolution (15× D50, the command in the file's header): the error of

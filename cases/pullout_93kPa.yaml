@@ -30,16 +30,20 @@
 # note, met by this case now and not by that one); the ten pulls converged. Stage-end force per
 # width 8.70, 17.12, 25.50, 32.05, 32.74, 39.34, 42.42, 47.67, 49.48, 54.25 kN/m at 2.5 … 25 mm,
 # above the 49 kPa case's (7.55 … 28.24 kN/m, same session) at every stage from 2.5 mm on.
-# Session 10, the paper's resolution (the command above, 20415b6, 1 thread: 38 min wall, 2188 s
-# CPU; 2 threads: 21.5 min wall): 36,264 spheres, porosity 0.391, consolidation converged in
-# 18,000 steps; 9.57, 17.22, 25.98, 30.96, 34.89 kN/m at 2.5 … 12.5 mm (16-33 % above the 49 kPa
-# case at 15×; the 30× figures above within 10 %). It stopped at 14.65 mm with a sphere squeezed
-# between the front end of the grid and the front wall (overlap limit): this file's grid starts
-# inside the box (origin x = 16.84 mm) and its end approaches the wall as it is pulled, where the
-# experiment's grid runs out through the wall to the clamp. docs/regression.md has the figures;
-# the fix (a lead through the wall) is not made yet, so the curves can carry sand pressed between
-# the grid's end and the wall while the end is within a sphere diameter of it and inside the box
-# (at 30× about 5-15 mm of pull, at 15× from about 12 mm to 16.84 mm, where the end leaves the box).
+# Session 10, the paper's resolution without the clamp lead (20415b6; 2 threads: 21.5 min wall):
+# 9.57, 17.22, 25.98, 30.96, 34.89 kN/m at 2.5 … 12.5 mm, then it stopped at 14.65 mm. A sphere
+# was squeezed between the front end of the grid and the front wall (overlap limit): the grid's
+# end lay inside the box (origin x = 16.84 mm) and approached the wall as it was pulled.
+# docs/regression.md has the figures.
+# Session 11: the grid has the rigid clamp lead through the front wall (fe.geogrid.clamp_length,
+# cases/pullout_49kPa.yaml, docs/geogrid.md). The paper resolution (the command above with
+# --threads 1, 2e209a7, one core, the 49 kPa case on the other): 60.6 min wall, 3257 s CPU,
+# 36,253 spheres, porosity 0.391, all 11 stages converged (consolidation 19,000 steps); 8.68,
+# 16.16, 23.48, 31.34, 35.40, 35.90, 39.93, 42.49, 44.20, 42.79 kN/m at 2.5 … 25 mm. That is
+# 12-19 % above the 49 kPa case at 15× up to its peak (10 mm) and 42-87 % above it past the peak,
+# where the 49 kPa grid slips and this one keeps climbing (the paper: "slightly increased").
+# F_f > F_bt at every stage (647-2956 N against 4-327 N). This curve is
+# cases/reference/pullout_93kPa_15xD50.csv, the reference named below.
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout
@@ -176,7 +180,8 @@ stages:
     check_every: 1000
 outputs:
   every_steps: 2000
-  profiles:                     # Figs. 6 and 7: along longitudinal member 0
+  profiles:                     # Figs. 6 and 7: along longitudinal member 0 (points at s < 0 are
+                                # the rigid clamp lead: the clamp's displacement, tension NaN)
     - {name: member0, point: [0.01684, 0.01875, 0.0454], direction: [1, 0, 0], tolerance: 3e-3, quantity: tension}
 references:
   # This case at the paper's resolution (15× D50, the command in the file's header; session 11,
