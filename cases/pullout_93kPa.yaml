@@ -44,6 +44,12 @@
 # where the 49 kPa grid slips and this one keeps climbing (the paper: "slightly increased").
 # F_f > F_bt at every stage (647-2956 N against 4-327 N). This curve is
 # cases/reference/pullout_93kPa_15xD50.csv, the reference named below.
+# This file as is with the lead (session 11, 2e209a7, `fedem-run cases/pullout_93kPa.yaml
+# --threads 1`, one core, the other busy): 308 s CPU, 4492 spheres; the consolidation again ended
+# at its 100,000-step limit (the FE residual floor, as in session 9); the ten pulls converged.
+# 8.87, 17.47, 24.47, 30.59, 31.40, 37.45, 43.12, 45.09, 49.53, 55.93 kN/m at 2.5 … 25 mm.
+# Against the 15× reference: max rel 0.297, RMS rel 0.106. Up to 10 mm it is within 3 % of the
+# largest force, at 12.5 mm 9 % below, and from 20 mm on 6-30 % above.
 #
 # Chosen where the paper is silent (reasons in place): η_r = 0.05 (rolling limit, calibrated on
 # the full triaxial cell to the sand's 29.9°); the pullout
