@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "detail/hdf5_util.hpp"
 #include "fedem/build_info.hpp"
@@ -252,6 +253,10 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
       detail::write_doubles(pg.get(), "displacement", disp.data(), n, 3);
       detail::write_doubles(pg.get(), "velocity", vel.data(), n, 3);
       detail::write_doubles(pg.get(), "radius", p.radius.data(), n);
+      // 0 … N−1: the XDMF companion's vertex cells, so a reader sees the spheres as cells too.
+      std::vector<std::int64_t> vertex(n);
+      std::iota(vertex.begin(), vertex.end(), std::int64_t{0});
+      detail::write_ints(pg.get(), "vertex", vertex.data(), n);
       x.particles = static_cast<long>(n);
     }
     if (scene.has_fe()) {

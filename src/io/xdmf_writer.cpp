@@ -41,8 +41,9 @@ std::string xdmf_text(const std::string& h5, const std::vector<XdmfSnapshot>& sn
     if (s.particles > 0) {
       const std::string n = std::to_string(s.particles), g = h5 + ":" + s.group + "/particles/";
       o << "        <Grid Name=\"particles\" GridType=\"Uniform\">\n"
-        << "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-        << "          <Geometry GeometryType=\"XYZ\">\n";
+        << "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">\n";
+      item(o, n, "Int", 8, g + "vertex");
+      o << "          </Topology>\n          <Geometry GeometryType=\"XYZ\">\n";
       item(o, n + " 3", "Float", 8, g + "position");
       o << "          </Geometry>\n";
       for (const char* a : {"radius"}) {

@@ -10,7 +10,8 @@
 ///                          converged (int64 0/1), steps (int64), end_time, unbalanced_force,
 ///                          fe_residual, servo_error (float64), reason (string)
 ///   /snapshots/stage_NNN   attributes name, stage, time; at a stage end:
-///       particles/position, displacement, velocity (N×3 float64 [m], [m], [m/s]), radius (N)
+///       particles/position, displacement, velocity (N×3 float64 [m], [m], [m/s]), radius (N),
+///            vertex (N int64, 0 … N−1: the XDMF companion's vertex cells)
 ///       mesh/position (deformed), displacement (M×3 [m]), connectivity (E×8 int64),
 ///            stress (E×6 [Pa], Voigt xx yy zz yz xz xy, mean of the 8 Gauss points), and the
 ///            same columns one dataset each: stress_xx, stress_yy, stress_zz, stress_yz,

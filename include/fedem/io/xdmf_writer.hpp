@@ -1,6 +1,6 @@
 #pragma once
 /// XDMF 3 companion of an output file, so ParaView opens the stage-end snapshots: a temporal
-/// collection with, per snapshot, the particles (Polyvertex) and the mesh (Hexahedron, deformed
+/// collection with, per snapshot, the particles (Polyvertex, one vertex cell per sphere) and the mesh (Hexahedron, deformed
 /// positions) whose arrays are HDF5 datasets of the output (referenced by its file name, so
 /// keep both files in one folder).
 ///

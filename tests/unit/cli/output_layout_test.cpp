@@ -158,6 +158,12 @@ TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
   EXPECT_EQ(children(f, "/snapshots"), (std::vector<std::string>{"stage_000", "stage_001"}));
   EXPECT_EQ(dims_of(f, "/snapshots/stage_001/particles/position"), (std::vector<hsize_t>{64, 3}));
   EXPECT_EQ(dims_of(f, "/snapshots/stage_001/particles/radius"), (std::vector<hsize_t>{64}));
+  const hid_t vd = H5Dopen2(f, "/snapshots/stage_001/particles/vertex", H5P_DEFAULT);  // XDMF vertex cells
+  ASSERT_GE(vd, 0);
+  std::vector<long long> vertex(64, -1);
+  H5Dread(vd, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, vertex.data());
+  H5Dclose(vd);
+  for (long long i = 0; i < 64; ++i) EXPECT_EQ(vertex[static_cast<std::size_t>(i)], i);
   EXPECT_FALSE(H5Lexists(f, "/snapshots/stage_001/mesh", H5P_DEFAULT) > 0);  // DE-only: no mesh
   // Summary group.
   const hid_t sg = H5Gopen2(f, "/summary", H5P_DEFAULT);
@@ -167,7 +173,8 @@ TEST(OutputLayout, Hdf5ReadBackAndXdmf) {
   H5Gclose(sg);
 
   // XDMF: well-formed; every DataItem names a dataset of out.h5 with the stated dimensions.
-  EXPECT_EQ(checked_xdmf_items(f, read_file(dir.file("out.xmf"))), 2 * 4);  // 2 snapshots × (geometry, radius, displacement, velocity)
+  // 2 snapshots × (vertex cells, geometry, radius, displacement, velocity)
+  EXPECT_EQ(checked_xdmf_items(f, read_file(dir.file("out.xmf"))), 2 * 5);
   H5Fclose(f);
 
   // The same layout through h5py, when Debian's python3 has it.

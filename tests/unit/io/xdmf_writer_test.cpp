@@ -34,7 +34,8 @@ TEST(XdmfWriter, MeshStressIsSixNamedScalarCellAttributes) {
   }
   EXPECT_EQ(count(xml, "Center=\"Cell\""), 2 * 6);
   EXPECT_EQ(count(xml, "TopologyType=\"Hexahedron\" NumberOfElements=\"3\""), 2);
-  EXPECT_EQ(count(xml, "TopologyType=\"Polyvertex\" NumberOfElements=\"10\""), 2);
+  EXPECT_EQ(count(xml, "TopologyType=\"Polyvertex\" NumberOfElements=\"10\" NodesPerElement=\"1\""), 2);
+  EXPECT_EQ(count(xml, "Format=\"HDF\">run.h5:/snapshots/stage_001/particles/vertex</DataItem>"), 1);
   EXPECT_EQ(count(xml, "<Time Value="), 2);
 }
 
