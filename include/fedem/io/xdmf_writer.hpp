@@ -1,8 +1,8 @@
 #pragma once
 /// XDMF 3 companion of an output file, so ParaView opens the stage-end snapshots: a temporal
-/// collection with, per snapshot, the particles (Polyvertex, one vertex cell per sphere) and the mesh (Hexahedron, deformed
-/// positions) whose arrays are HDF5 datasets of the output (referenced by its file name, so
-/// keep both files in one folder).
+/// collection with, per snapshot, the particles (Polyvertex, one vertex cell per sphere) and the
+/// mesh (Hexahedron, deformed positions) whose arrays are HDF5 datasets of the output
+/// (referenced by its file name, so keep both files in one folder).
 ///
 /// The element stress goes out as six scalar cell attributes (stress_xx … stress_xy), not as one
 /// Tensor6: XDMF orders a symmetric tensor xx xy xz yy yz zz, VTK's 6-component arrays are
