@@ -20,6 +20,7 @@ struct Axis {
   std::vector<double> coord;
   std::vector<Span> span;
   std::vector<int> member;
+  std::size_t lead_cells = 0;  ///< intervals of the lead [−lead, 0] at the start
 };
 
 void add_interval(Axis& axis, double end, int divisions, Span span, int member) {
@@ -43,7 +44,10 @@ Axis make_axis(double extent, int count, double band, double junction, int acros
     return std::max(1, static_cast<int>(std::lround(along * len / gap)));
   };
   axis.coord.push_back(-lead);
-  if (lead > 0.0) add_interval(axis, 0.0, stub_divisions(lead), Span::kGap, -1);
+  if (lead > 0.0) {
+    axis.lead_cells = static_cast<std::size_t>(stub_divisions(lead));
+    add_interval(axis, 0.0, static_cast<int>(axis.lead_cells), Span::kGap, -1);
+  }
   for (int i = 0; i < count; ++i) {
     const double centre = (i + 0.5) * pitch;
     const double j0 = centre - 0.5 * junction;
@@ -160,8 +164,7 @@ Mesh make_geogrid(const GeogridParams& params) {
                             junction_length_of(params), params.elements_across, params.elements_along,
                             params.clamp_length);
   // Plan columns at local x ≤ 0: the front end face, and the whole rigid clamp lead when there is one.
-  const std::size_t clamp_columns =
-      static_cast<std::size_t>(std::find(ax.coord.begin(), ax.coord.end(), 0.0) - ax.coord.begin());
+  const std::size_t clamp_columns = ax.lead_cells;
   const Axis ay = make_axis(params.width, params.longitudinal_count, params.longitudinal_width,
                             junction_width_of(params), params.elements_across, params.elements_along);
 
