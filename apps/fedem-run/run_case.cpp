@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -34,8 +35,22 @@ namespace po = boost::program_options;
 namespace fedem::app {
 namespace {
 
+// Set by SIGINT or SIGTERM (a batch system's notice). `g_stop` also asks the stage runner to
+// return for a periodic checkpoint (--checkpoint-every) without an interrupt.
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+std::atomic<bool> g_stop{false};
+extern "C" void on_interrupt(int signal) {
+  g_interrupted.store(true);
+  g_stop.store(true);
+  std::signal(signal, SIG_DFL);  // a second signal stops at once
+  constexpr char kNote[] = "\nfedem-run: stopping at the next step or deposited layer (again: stop at once)\n";
+  [[maybe_unused]] const ssize_t n = write(STDERR_FILENO, kNote, sizeof kNote - 1);
+}
+
+/// Thrown out of a deposit's preparation after its checkpoint, to stop the run.
+struct PreparationInterrupted {
+  int layers_done = 0;
+};
 
 constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInterrupted = 130;
 
@@ -221,13 +236,16 @@ int run_case_main(int argc, char** argv) {
       "Usage: fedem-run CASE.yaml [options]\n"
       "Runs the staged test a case file describes and writes its HDF5 output.\n"
       "Exit status: 0 success, 1 failed run, 2 bad input (nothing written), 130 interrupted\n"
-      "(Ctrl-C: a checkpoint is written next to the output; continue with --resume).\n"
+      "(Ctrl-C or SIGTERM: a checkpoint is written next to the output at the next step, or after\n"
+      "the next layer of a deposit; continue with --resume).\n"
       "Case keys: docs/case_reference.md (or --schema-markdown).\n"
       "Demonstrations: fedem-run --demo pullout-sand --help\n\nOptions");
   std::string output, summary_path;
   std::vector<std::string> sets;
   int threads = -1;
   long interrupt_at = -1;
+  int interrupt_after_layers = -1;
+  double checkpoint_minutes = 0.0;
   visible.add_options()
       ("help,h", "print this help and exit")
       ("version", "print the version and build information and exit")
@@ -236,6 +254,9 @@ int run_case_main(int argc, char** argv) {
       ("set", po::value<std::vector<std::string>>(&sets)->composing(), "override a case key: --set key.path=value (repeatable)")
       ("check", "validate the case and the memory estimate, then exit")
       ("resume", "continue an interrupted run from its checkpoint")
+      ("checkpoint-every", po::value<double>(&checkpoint_minutes),
+       "also write the checkpoint every MINUTES of wall time (after a deposit's layers, once the sample is "
+       "prepared, and between steps), so that a killed run can be resumed")
       ("overwrite", "replace an existing output file")
       ("summary", po::value<std::string>(&summary_path), "write the summary as JSON to FILE")
       ("quiet,q", "no progress or summary on screen")
@@ -243,7 +264,9 @@ int run_case_main(int argc, char** argv) {
       ("list-references", "print the case's reference curves (name, file, x, y; tab separated) and exit");
   po::options_description hidden;
   hidden.add_options()("case", po::value<std::string>(), "case file")
-      ("test-interrupt-at-step", po::value<long>(&interrupt_at), "act as if interrupted after this many steps (tests)");
+      ("test-interrupt-at-step", po::value<long>(&interrupt_at), "act as if interrupted after this many steps (tests)")
+      ("test-interrupt-after-layers", po::value<int>(&interrupt_after_layers),
+       "act as if interrupted after this many deposited layers (tests)");
   po::options_description all;
   all.add(visible).add(hidden);
   po::positional_options_description positional;
@@ -279,6 +302,10 @@ int run_case_main(int argc, char** argv) {
     std::cerr << "fedem-run: --threads must be >= 0\n";
     return kExitBadInput;
   }
+  if (vm.count("checkpoint-every") && !(checkpoint_minutes > 0.0)) {
+    std::cerr << "fedem-run: --checkpoint-every must be > 0 minutes\n";
+    return kExitBadInput;
+  }
 
   bool created = false;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -305,43 +332,96 @@ int run_case_main(int argc, char** argv) {
                   << " stages, memory estimate " << std::setprecision(3) << scene::estimate_memory_bytes(c) / 1e6 << " MB\n";
       return kExitOk;
     }
-    // A resumed run builds its scene from the checkpoint: the sample is neither read nor prepared.
+    // A resumed run builds its scene from the checkpoint: the sample is neither read nor prepared;
+    // a preparation checkpoint (written before the output existed) continues the deposit.
+    const io::CheckpointKind kind = resume ? io::checkpoint_kind(checkpoint) : io::CheckpointKind::kRun;
+    const bool resume_run = resume && kind == io::CheckpointKind::kRun;
     std::optional<io::Checkpoint> saved;
-    if (resume) saved = io::read_checkpoint(checkpoint, c);
-    else io::read_sample_data(c);
+    std::optional<io::PreparationCheckpoint> saved_preparation;
+    if (resume_run) saved = io::read_checkpoint(checkpoint, c);
+    else if (resume) saved_preparation = io::read_preparation_checkpoint(checkpoint, c);
+    if (!resume_run) io::read_sample_data(c);
+    if (resume && !resume_run && !overwrite && std::filesystem::exists(output))
+      throw InputError(output + ": the output file exists, but the checkpoint is of an unfinished sample preparation "
+                                "(use --overwrite to replace the output)");
     const int n_threads = threads >= 0 ? threads : c.run.threads;
     if (n_threads > 0) set_thread_count(n_threads);
-    const std::unique_ptr<scene::Scene> built = saved ? io::resume_scene(c, *saved) : std::make_unique<scene::Scene>(c);
+
+    using Clock = std::chrono::steady_clock;
+    const auto checkpoint_period = std::chrono::duration<double>(60.0 * checkpoint_minutes);
+    auto last_checkpoint = Clock::now();
+    auto periodic_due = [&] { return checkpoint_minutes > 0.0 && Clock::now() - last_checkpoint >= checkpoint_period; };
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    // Deposits: a checkpoint after a layer when one is due or the run is interrupted.
+    scene::PreparationHooks hooks;
+    hooks.resume = saved_preparation ? &saved_preparation->progress : nullptr;
+    int layers_seen = 0;
+    hooks.checkpoint_due = [&] {
+      if (interrupt_after_layers >= 0 && ++layers_seen >= interrupt_after_layers) g_interrupted.store(true);
+      return g_interrupted.load() || periodic_due();
+    };
+    hooks.checkpoint = [&](const scene::PreparationProgress& p) {
+      io::write_preparation_checkpoint(checkpoint, {c.effective, p});
+      last_checkpoint = Clock::now();
+      if (g_interrupted.load()) throw PreparationInterrupted{p.deposit.layers_done};
+    };
+    std::unique_ptr<scene::Scene> built;
+    try {
+      built = saved ? io::resume_scene(c, *saved) : std::make_unique<scene::Scene>(c, hooks);
+    } catch (const PreparationInterrupted& i) {
+      std::cerr << "\nfedem-run: interrupted while preparing the sample, after " << i.layers_done
+                << " deposited layers of its slab; checkpoint written to " << checkpoint << " (continue with --resume)\n";
+      return kExitInterrupted;
+    }
     scene::Scene& scene = *built;
 
     std::unique_ptr<io::Hdf5Writer> writer;
-    if (resume) {
+    if (resume_run) {
       writer = io::Hdf5Writer::reopen(output, scene.series(), saved->runner.records,
                                       static_cast<int>(saved->runner.results.size()));
     } else {
-      std::filesystem::remove(checkpoint);  // a stale checkpoint of an earlier run
+      if (!resume) std::filesystem::remove(checkpoint);  // a stale checkpoint of an earlier run
       writer = io::Hdf5Writer::create(output, c, scene.series(), overwrite);
       created = true;
     }
     if (const auto& prep = scene.sample_preparation()) {
-      if (!resume) writer->write_sample_preparation(*prep);
+      if (!resume_run) writer->write_sample_preparation(*prep);
       if (!quiet)
         std::cout << "sample: " << (prep->method == scene::PackingMethod::kPack ? "packed" : "deposited") << ", porosity "
                   << prep->porosity << ", " << prep->steps << " DE steps"
                   << (prep->converged ? "" : ", NOT converged: " + prep->message)
-                  << (scene.sample_restored() ? " (restored from the checkpoint, not prepared again)" : "") << std::endl;
+                  << (scene.sample_restored() ? " (restored from the checkpoint, not prepared again)" : "")
+                  << (saved_preparation ? " (the preparation continued from its checkpoint)" : "") << std::endl;
     } else if (scene.sample_restored() && !quiet) {
       std::cout << "sample: " << scene.de().particles().size() << " spheres restored from the checkpoint" << std::endl;
     }
     scene::StageRunner runner(scene, *writer, saved ? saved->runner : scene::RunnerState{});
-    const bool terminal = isatty(STDERR_FILENO) != 0;
-    ProgressPrinter printer(quiet, terminal);
-    std::signal(SIGINT, on_sigint);
-    const auto outcome = runner.run(&g_interrupted, std::ref(printer), interrupt_at);
-    std::signal(SIGINT, SIG_DFL);
-    if (outcome == scene::StageRunner::Outcome::kInterrupted) {
+    auto write_run_checkpoint = [&] {
       io::write_checkpoint(checkpoint, io::make_checkpoint(scene, runner.state()));
       writer->flush();
+      last_checkpoint = Clock::now();
+    };
+    // The prepared sample is the costliest state to lose: secure it before the first stage.
+    if (checkpoint_minutes > 0.0 && !resume_run) write_run_checkpoint();
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    ProgressPrinter printer(quiet, terminal);
+    auto progress = [&](const scene::Progress& p) {
+      printer(p);
+      if (periodic_due()) g_stop.store(true);
+    };
+    scene::StageRunner::Outcome outcome;
+    for (;;) {
+      outcome = runner.run(&g_stop, progress, interrupt_at);
+      const bool test_stop = interrupt_at >= 0 && scene.steps() >= interrupt_at;
+      if (outcome == scene::StageRunner::Outcome::kFinished || g_interrupted.load() || test_stop) break;
+      write_run_checkpoint();  // periodic: the run goes on
+      g_stop.store(g_interrupted.load());
+    }
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (outcome == scene::StageRunner::Outcome::kInterrupted) {
+      write_run_checkpoint();
       std::cerr << "\nfedem-run: interrupted at stage " << runner.state().stage + 1 << "/" << c.stages.size()
                 << "; checkpoint written to " << checkpoint << " (continue with --resume)\n";
       return kExitInterrupted;

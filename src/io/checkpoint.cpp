@@ -12,6 +12,9 @@ using detail::H5Handle;
 
 namespace {
 
+constexpr const char* kRunFormat = "fedem-checkpoint";
+constexpr const char* kPreparationFormat = "fedem-preparation-checkpoint";
+
 // ---- Flattening helpers: every double is stored as a float64 (bit exact) -------------------
 
 void put_vec3s(hid_t g, const std::string& name, const std::vector<Vec3>& v) {
@@ -83,23 +86,46 @@ de::ContactList get_contacts(hid_t parent, const std::string& name) {
   return c;
 }
 
+void put_particles(hid_t parent, const std::string& name, const de::ParticleSet& ps) {
+  H5Handle p = detail::create_group(parent, name);
+  put_vec3s(p.get(), "position", ps.position);
+  put_vec3s(p.get(), "velocity", ps.velocity);
+  put_vec3s(p.get(), "angular_velocity", ps.angular_velocity);
+  put_vec3s(p.get(), "force", ps.force);
+  put_vec3s(p.get(), "torque", ps.torque);
+  put_doubles(p.get(), "radius", ps.radius);
+  put_doubles(p.get(), "mass", ps.mass);
+  put_doubles(p.get(), "inertia", ps.inertia);
+  put_ints(p.get(), "material", ps.material);
+  detail::write_uint8(p.get(), "flags", ps.flags.data(), ps.flags.size());
+  put_ints(p.get(), "id", ps.id);
+}
+
+de::ParticleSet get_particles(hid_t parent, const std::string& name) {
+  H5Handle p = detail::open_group(parent, name);
+  de::ParticleSet ps;
+  ps.position = get_vec3s(p.get(), "position");
+  ps.velocity = get_vec3s(p.get(), "velocity");
+  ps.angular_velocity = get_vec3s(p.get(), "angular_velocity");
+  ps.force = get_vec3s(p.get(), "force");
+  ps.torque = get_vec3s(p.get(), "torque");
+  ps.radius = detail::read_doubles(p.get(), "radius");
+  ps.mass = detail::read_doubles(p.get(), "mass");
+  ps.inertia = detail::read_doubles(p.get(), "inertia");
+  ps.material = get_ints<int>(p.get(), "material");
+  ps.flags = detail::read_uint8(p.get(), "flags");
+  ps.id = get_ints<GlobalId>(p.get(), "id");
+  const std::size_t n = ps.position.size();
+  if (ps.velocity.size() != n || ps.angular_velocity.size() != n || ps.force.size() != n || ps.torque.size() != n ||
+      ps.radius.size() != n || ps.mass.size() != n || ps.inertia.size() != n || ps.material.size() != n ||
+      ps.flags.size() != n || ps.id.size() != n)
+    throw InputError("checkpoint: the particle arrays of '" + name + "' differ in length");
+  return ps;
+}
+
 void put_de(hid_t f, const de::SolverState& s) {
   H5Handle g = detail::create_group(f, "de");
-  {
-    H5Handle p = detail::create_group(g.get(), "particles");
-    const de::ParticleSet& ps = s.particles;
-    put_vec3s(p.get(), "position", ps.position);
-    put_vec3s(p.get(), "velocity", ps.velocity);
-    put_vec3s(p.get(), "angular_velocity", ps.angular_velocity);
-    put_vec3s(p.get(), "force", ps.force);
-    put_vec3s(p.get(), "torque", ps.torque);
-    put_doubles(p.get(), "radius", ps.radius);
-    put_doubles(p.get(), "mass", ps.mass);
-    put_doubles(p.get(), "inertia", ps.inertia);
-    put_ints(p.get(), "material", ps.material);
-    detail::write_uint8(p.get(), "flags", ps.flags.data(), ps.flags.size());
-    put_ints(p.get(), "id", ps.id);
-  }
+  put_particles(g.get(), "particles", s.particles);
   {
     H5Handle w = detail::create_group(g.get(), "walls");
     std::vector<Vec3> point, normal, velocity, force, displacement, axis;
@@ -168,21 +194,7 @@ void put_de(hid_t f, const de::SolverState& s) {
 de::SolverState get_de(hid_t f, const std::vector<std::string>& wall_names) {
   H5Handle g = detail::open_group(f, "de");
   de::SolverState s;
-  {
-    H5Handle p = detail::open_group(g.get(), "particles");
-    de::ParticleSet& ps = s.particles;
-    ps.position = get_vec3s(p.get(), "position");
-    ps.velocity = get_vec3s(p.get(), "velocity");
-    ps.angular_velocity = get_vec3s(p.get(), "angular_velocity");
-    ps.force = get_vec3s(p.get(), "force");
-    ps.torque = get_vec3s(p.get(), "torque");
-    ps.radius = detail::read_doubles(p.get(), "radius");
-    ps.mass = detail::read_doubles(p.get(), "mass");
-    ps.inertia = detail::read_doubles(p.get(), "inertia");
-    ps.material = get_ints<int>(p.get(), "material");
-    ps.flags = detail::read_uint8(p.get(), "flags");
-    ps.id = get_ints<GlobalId>(p.get(), "id");
-  }
+  s.particles = get_particles(g.get(), "particles");
   {
     H5Handle w = detail::open_group(g.get(), "walls");
     const auto point = get_vec3s(w.get(), "point"), normal = get_vec3s(w.get(), "normal"),
@@ -447,21 +459,37 @@ scene::RunnerState get_runner(hid_t f) {
   return r;
 }
 
+/// A preparation report as attributes of `g`.
+void put_report(hid_t g, const scene::SamplePreparationReport& r) {
+  detail::write_attribute(g, "method", static_cast<long>(r.method));
+  detail::write_attribute(g, "porosity", r.porosity);
+  detail::write_attribute(g, "surface", r.surface);
+  detail::write_attribute(g, "unbalanced_force", r.unbalanced_force_ratio);
+  detail::write_attribute(g, "steps", r.steps);
+  detail::write_attribute(g, "levelled", r.levelled);
+  detail::write_attribute(g, "converged", static_cast<long>(r.converged));
+  detail::write_attribute(g, "message", r.message);
+}
+
+scene::SamplePreparationReport get_report(hid_t g) {
+  scene::SamplePreparationReport r;
+  r.method = static_cast<scene::PackingMethod>(detail::read_long_attribute(g, "method"));
+  r.porosity = detail::read_double_attribute(g, "porosity");
+  r.surface = detail::read_double_attribute(g, "surface");
+  r.unbalanced_force_ratio = detail::read_double_attribute(g, "unbalanced_force");
+  r.steps = detail::read_long_attribute(g, "steps");
+  r.levelled = detail::read_long_attribute(g, "levelled");
+  r.converged = detail::read_long_attribute(g, "converged") != 0;
+  r.message = detail::read_string_attribute(g, "message");
+  return r;
+}
+
 void put_sample_setup(hid_t f, const scene::SampleSetup& s) {
   H5Handle g = detail::create_group(f, "sample_setup");
   put_vec3s(g.get(), "initial_positions", s.initial_positions);
   detail::write_attribute(g.get(), "cleared", static_cast<long>(s.cleared));
   detail::write_attribute(g.get(), "prepared", static_cast<long>(s.preparation.has_value()));
-  if (const auto& r = s.preparation) {
-    detail::write_attribute(g.get(), "method", static_cast<long>(r->method));
-    detail::write_attribute(g.get(), "porosity", r->porosity);
-    detail::write_attribute(g.get(), "surface", r->surface);
-    detail::write_attribute(g.get(), "unbalanced_force", r->unbalanced_force_ratio);
-    detail::write_attribute(g.get(), "steps", r->steps);
-    detail::write_attribute(g.get(), "levelled", r->levelled);
-    detail::write_attribute(g.get(), "converged", static_cast<long>(r->converged));
-    detail::write_attribute(g.get(), "message", r->message);
-  }
+  if (s.preparation) put_report(g.get(), *s.preparation);
 }
 
 std::optional<scene::SampleSetup> get_sample_setup(hid_t f) {
@@ -470,18 +498,7 @@ std::optional<scene::SampleSetup> get_sample_setup(hid_t f) {
   scene::SampleSetup s;
   s.initial_positions = get_vec3s(g.get(), "initial_positions");
   s.cleared = static_cast<Index>(detail::read_long_attribute(g.get(), "cleared"));
-  if (detail::read_long_attribute(g.get(), "prepared") != 0) {
-    scene::SamplePreparationReport r;
-    r.method = static_cast<scene::PackingMethod>(detail::read_long_attribute(g.get(), "method"));
-    r.porosity = detail::read_double_attribute(g.get(), "porosity");
-    r.surface = detail::read_double_attribute(g.get(), "surface");
-    r.unbalanced_force_ratio = detail::read_double_attribute(g.get(), "unbalanced_force");
-    r.steps = detail::read_long_attribute(g.get(), "steps");
-    r.levelled = detail::read_long_attribute(g.get(), "levelled");
-    r.converged = detail::read_long_attribute(g.get(), "converged") != 0;
-    r.message = detail::read_string_attribute(g.get(), "message");
-    s.preparation = r;
-  }
+  if (detail::read_long_attribute(g.get(), "prepared") != 0) s.preparation = get_report(g.get());
   return s;
 }
 
@@ -530,7 +547,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   {
     H5Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     if (!f.valid()) throw Error("cannot create checkpoint " + tmp);
-    detail::write_attribute(f.get(), "format", std::string("fedem-checkpoint"));
+    detail::write_attribute(f.get(), "format", std::string(kRunFormat));
     detail::write_attribute(f.get(), "case_effective", c.case_effective);
     put_runner(f.get(), c.runner);
     detail::write_attribute(f.get(), "footing_moving", static_cast<long>(c.protocol.footing_moving));
@@ -549,13 +566,120 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   std::filesystem::rename(tmp, path);
 }
 
+namespace {
+
+std::string join_lines(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += x + "\n";
+  return s;
+}
+
+std::vector<std::string> split_lines(const std::string& s) {
+  std::vector<std::string> v;
+  std::size_t begin = 0;
+  for (std::size_t end; (end = s.find('\n', begin)) != std::string::npos; begin = end + 1) v.push_back(s.substr(begin, end - begin));
+  return v;
+}
+
+}  // namespace
+
+CheckpointKind checkpoint_kind(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no checkpoint to resume from");
+  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) throw InputError(path + ": cannot open the checkpoint");
+  std::string format;
+  try {
+    format = detail::read_string_attribute(f.get(), "format");
+  } catch (const Error&) {
+    throw InputError(path + ": not a fedem checkpoint (no format attribute)");
+  }
+  if (format == kRunFormat) return CheckpointKind::kRun;
+  if (format == kPreparationFormat) return CheckpointKind::kPreparation;
+  throw InputError(path + ": not a fedem checkpoint (format '" + format + "')");
+}
+
+void write_preparation_checkpoint(const std::string& path, const PreparationCheckpoint& c) {
+  const std::string tmp = path + ".partial";
+  {
+    H5Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    if (!f.valid()) throw Error("cannot create checkpoint " + tmp);
+    const scene::PreparationProgress& p = c.progress;
+    detail::write_attribute(f.get(), "format", std::string(kPreparationFormat));
+    detail::write_attribute(f.get(), "case_effective", c.case_effective);
+    detail::write_attribute(f.get(), "part", static_cast<long>(p.part));
+    detail::write_attribute(f.get(), "parts_done", static_cast<long>(p.parts_done.size()));
+    for (std::size_t k = 0; k < p.parts_done.size(); ++k) {
+      H5Handle g = detail::create_group(f.get(), "part_report_" + std::to_string(k));
+      put_report(g.get(), p.parts_done[k]);
+    }
+    put_particles(f.get(), "spheres_done", p.spheres_done);
+    H5Handle d = detail::create_group(f.get(), "deposit");
+    detail::write_attribute(d.get(), "layers_done", static_cast<long>(p.deposit.layers_done));
+    detail::write_attribute(d.get(), "steps", p.deposit.steps);
+    detail::write_attribute(d.get(), "converged", static_cast<long>(p.deposit.converged));
+    const de::LayerReport& l = p.deposit.last;
+    detail::write_attribute(d.get(), "last_layer", static_cast<long>(l.layer));
+    detail::write_attribute(d.get(), "last_added", static_cast<long>(l.added));
+    detail::write_attribute(d.get(), "last_particles", static_cast<long>(l.particles));
+    detail::write_attribute(d.get(), "last_surface", l.surface);
+    detail::write_attribute(d.get(), "last_bed_porosity", l.bed_porosity);
+    detail::write_attribute(d.get(), "last_unbalanced_force", l.unbalanced_force_ratio);
+    detail::write_attribute(d.get(), "last_steps", l.steps);
+    detail::write_attribute(d.get(), "last_settled", static_cast<long>(l.settled));
+    std::vector<std::string> walls;
+    for (const de::Wall& w : p.deposit.solver.walls) walls.push_back(w.name);
+    detail::write_attribute(d.get(), "wall_names", join_lines(walls));
+    put_de(d.get(), p.deposit.solver);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+PreparationCheckpoint read_preparation_checkpoint(const std::string& path, const scene::CaseDescription& description) {
+  if (checkpoint_kind(path) != CheckpointKind::kPreparation) throw InputError(path + ": not a preparation checkpoint");
+  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) throw InputError(path + ": cannot open the checkpoint");
+  PreparationCheckpoint c;
+  try {
+    c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
+    if (c.case_effective != description.effective)
+      throw InputError(description.source + ": the case differs from the one the checkpoint was written for");
+    scene::PreparationProgress& p = c.progress;
+    p.part = static_cast<int>(detail::read_long_attribute(f.get(), "part"));
+    const long done = detail::read_long_attribute(f.get(), "parts_done");
+    for (long k = 0; k < done; ++k) {
+      H5Handle g = detail::open_group(f.get(), "part_report_" + std::to_string(k));
+      p.parts_done.push_back(get_report(g.get()));
+    }
+    p.spheres_done = get_particles(f.get(), "spheres_done");
+    H5Handle d = detail::open_group(f.get(), "deposit");
+    p.deposit.layers_done = static_cast<int>(detail::read_long_attribute(d.get(), "layers_done"));
+    p.deposit.steps = detail::read_long_attribute(d.get(), "steps");
+    p.deposit.converged = detail::read_long_attribute(d.get(), "converged") != 0;
+    de::LayerReport& l = p.deposit.last;
+    l.layer = static_cast<int>(detail::read_long_attribute(d.get(), "last_layer"));
+    l.added = static_cast<Index>(detail::read_long_attribute(d.get(), "last_added"));
+    l.particles = static_cast<Index>(detail::read_long_attribute(d.get(), "last_particles"));
+    l.surface = detail::read_double_attribute(d.get(), "last_surface");
+    l.bed_porosity = detail::read_double_attribute(d.get(), "last_bed_porosity");
+    l.unbalanced_force_ratio = detail::read_double_attribute(d.get(), "last_unbalanced_force");
+    l.steps = detail::read_long_attribute(d.get(), "last_steps");
+    l.settled = detail::read_long_attribute(d.get(), "last_settled") != 0;
+    p.deposit.solver = get_de(d.get(), split_lines(detail::read_string_attribute(d.get(), "wall_names")));
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(path + ": malformed checkpoint (" + e.what() + ")");
+  }
+  return c;
+}
+
 Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription& description) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": no checkpoint to resume from");
   H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!f.valid()) throw InputError(path + ": cannot open the checkpoint");
   Checkpoint c;
   try {
-    if (detail::read_string_attribute(f.get(), "format") != "fedem-checkpoint")
+    if (detail::read_string_attribute(f.get(), "format") != kRunFormat)
       throw InputError(path + ": not a fedem checkpoint");
     c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
     c.runner = get_runner(f.get());

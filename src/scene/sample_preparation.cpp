@@ -65,7 +65,7 @@ long prepared_particle_count(const SampleGeneration& g) {
 
 SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de::Material& particle, const RunSettings& run,
                                              int material_id, const de::MaterialTable& materials,
-                                             de::ParticleSet& particles) {
+                                             de::ParticleSet& particles, const DepositHooks& hooks) {
   FEDEM_VERIFY(g.method == PackingMethod::kPack || g.method == PackingMethod::kDeposit,
                "prepare_dense_sample: method must be pack or deposit");
   const de::SizeDistribution sizes = diameter_distribution(g);
@@ -99,6 +99,17 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
     rep.message = r.message;
   } else {
     const DepositGeneration& d = g.deposit;
+    DepositProgress done;  // the layers settled before this call (a resumed preparation)
+    if (hooks.resume != nullptr) {
+      done.layers_done = hooks.resume->layers_done;
+      done.steps = hooks.resume->steps;
+      done.converged = hooks.resume->converged;
+      done.last = hooks.resume->last;
+      if (done.layers_done < 0 || done.layers_done > d.layers)
+        throw InputError("sample.generate.deposit: the saved preparation has " + std::to_string(done.layers_done) +
+                         " layers, the case " + std::to_string(d.layers));
+      prep.restore_state(hooks.resume->solver);
+    }
     de::DepositionSettings ds;
     ds.layer_thickness = d.layer_thickness;
     ds.expected_porosity = d.expected_porosity;
@@ -106,11 +117,23 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
     ds.seed = static_cast<std::uint64_t>(g.seed);
     ds.equilibrium_tolerance = d.equilibrium_tolerance;
     ds.max_steps_per_layer = d.max_steps_per_layer;
-    ds.first_layer = d.first_layer;
-    const de::DepositionReport r = de::deposit_layers(prep, box_of(g), sizes, grain, wall, d.layers, ds);
-    rep.converged = r.converged;
-    if (!r.layers.empty()) {
-      const de::LayerReport& last = r.layers.back();
+    ds.first_layer = d.first_layer + done.layers_done;  // the layers' seeds follow their index in the deposit
+    DepositProgress counters = done;
+    de::LayerHook after_layer;
+    if (hooks.after_layer)
+      after_layer = [&](de::Solver& s, const de::LayerReport& l) {
+        ++counters.layers_done;
+        counters.steps += l.steps;
+        counters.converged = counters.converged && l.settled;
+        counters.last = l;
+        hooks.after_layer(counters, s);
+      };
+    const de::DepositionReport r =
+        de::deposit_layers(prep, box_of(g), sizes, grain, wall, d.layers - done.layers_done, ds, after_layer);
+    rep.converged = done.converged && r.converged;
+    rep.steps = done.steps;
+    if (!r.layers.empty() || done.layers_done > 0) {
+      const de::LayerReport& last = r.layers.empty() ? done.last : r.layers.back();
       rep.porosity = last.bed_porosity;
       rep.surface = last.surface;
       rep.unbalanced_force_ratio = last.unbalanced_force_ratio;

@@ -116,7 +116,9 @@ void place_on_surface(de::Wall& w, const de::ParticleSet& p, const std::string& 
 
 }  // namespace
 
-Scene::Scene(const CaseDescription& c) : c_(&c) { build(nullptr, nullptr); }
+Scene::Scene(const CaseDescription& c) : c_(&c) { build(nullptr, nullptr, {}); }
+
+Scene::Scene(const CaseDescription& c, const PreparationHooks& hooks) : c_(&c) { build(nullptr, nullptr, hooks); }
 
 Scene::Scene(const CaseDescription& c, const de::ParticleSet& particles, const SampleSetup& setup) : c_(&c) {
   if (!c.sample) throw InputError(c.source + ": restoring spheres into a case without a sample");
@@ -124,17 +126,17 @@ Scene::Scene(const CaseDescription& c, const de::ParticleSet& particles, const S
     throw InputError(c.source + ": the sample set-up does not fit the restored spheres (" +
                      std::to_string(setup.initial_positions.size()) + " initial positions, " +
                      std::to_string(particles.position.size()) + " spheres)");
-  build(&particles, &setup);
+  build(&particles, &setup, {});
 }
 
-void Scene::build(const de::ParticleSet* restored, const SampleSetup* setup) {
+void Scene::build(const de::ParticleSet* restored, const SampleSetup* setup, const PreparationHooks& hooks) {
   const CaseDescription& c = *c_;
   if (setup != nullptr) {
     preparation_ = setup->preparation;
     cleared_ = setup->cleared;
     sample_restored_ = true;
   }
-  if (c.sample) build_de(restored);
+  if (c.sample) build_de(restored, hooks);
   if (c.mesh) build_fe();
   // Coupled: the spheres that sit where the structure is are removed (not those of a split
   // deposit, levelled below each grid and rained onto its upper face: they touch a face at most
@@ -172,7 +174,7 @@ void Scene::build(const de::ParticleSet* restored, const SampleSetup* setup) {
   build_columns();
 }
 
-void Scene::build_de(const de::ParticleSet* restored) {
+void Scene::build_de(const de::ParticleSet* restored, const PreparationHooks& hooks) {
   const CaseDescription& c = *c_;
   de::SolverSettings s;
   s.gravity = c.run.gravity;
@@ -203,33 +205,64 @@ void Scene::build_de(const de::ParticleSet* restored) {
       if (m < 0 || m >= de_->materials().size())
         throw InputError(c.source + ": a restored sphere's material is not in the case");
     de_->particles() = *restored;
-  } else if (dense && c.coupling && c.coupling->sample_placement == CouplingSpec::Placement::kSplit) {
-    // The sand is placed around the grid as in the test: each slab of the box between the mesh
-    // layers' z ranges is prepared on its own, the layer faces acting as smooth walls.
-    const std::vector<SampleGeneration> parts = split_around_layers(*sample.generate, mesh_layer_z_ranges(c));
-    SamplePreparationReport total;
-    double volume = 0.0;
-    for (const SampleGeneration& g : parts) {
-      const SamplePreparationReport r =
-          prepare_dense_sample(g, *c.materials.particle, c.run, particle, de_->materials(), de_->particles());
-      const double v = (g.box_max.x() - g.box_min.x()) * (g.box_max.y() - g.box_min.y()) * filled_height(g);
-      total.method = r.method;
-      total.porosity += v * r.porosity;
-      total.surface = std::max(total.surface, r.surface);
-      total.unbalanced_force_ratio = std::max(total.unbalanced_force_ratio, r.unbalanced_force_ratio);
-      total.steps += r.steps;
-      total.levelled += r.levelled;
-      if (!r.converged) {
-        total.converged = false;
-        total.message = r.message;
-      }
-      volume += v;
-    }
-    total.porosity /= volume;
-    preparation_ = total;
   } else if (dense) {
-    preparation_ = prepare_dense_sample(*sample.generate, *c.materials.particle, c.run, particle, de_->materials(),
-                                        de_->particles());
+    // With split placement the sand is placed around the grid as in the test: each slab of the
+    // box between the mesh layers' z ranges is prepared on its own, the layer faces acting as
+    // smooth walls. Otherwise the whole box is one slab.
+    const bool split = c.coupling && c.coupling->sample_placement == CouplingSpec::Placement::kSplit;
+    const std::vector<SampleGeneration> parts =
+        split ? split_around_layers(*sample.generate, mesh_layer_z_ranges(c)) : std::vector<SampleGeneration>{*sample.generate};
+    std::vector<SamplePreparationReport> reports;
+    std::size_t first = 0;
+    if (const PreparationProgress* r = hooks.resume) {
+      if (r->part < 0 || static_cast<std::size_t>(r->part) >= parts.size() ||
+          r->parts_done.size() != static_cast<std::size_t>(r->part))
+        throw InputError(c.source + ": the saved preparation does not fit the case's sample slabs");
+      reports = r->parts_done;
+      de_->particles() = r->spheres_done;
+      first = static_cast<std::size_t>(r->part);
+    }
+    for (std::size_t k = first; k < parts.size(); ++k) {
+      DepositHooks dh;
+      if (hooks.resume != nullptr && k == first) dh.resume = &hooks.resume->deposit;
+      if (hooks.checkpoint)
+        dh.after_layer = [&](const DepositProgress& counters, const de::Solver& prep) {
+          if (hooks.checkpoint_due && !hooks.checkpoint_due()) return;
+          PreparationProgress p;
+          p.part = static_cast<int>(k);
+          p.parts_done = reports;
+          p.spheres_done = de_->particles();
+          p.deposit = counters;
+          p.deposit.solver = prep.save_state();
+          hooks.checkpoint(p);
+        };
+      reports.push_back(prepare_dense_sample(parts[k], *c.materials.particle, c.run, particle, de_->materials(),
+                                             de_->particles(), dh));
+    }
+    if (parts.size() == 1) {
+      preparation_ = reports.front();
+    } else {
+      SamplePreparationReport total;
+      double volume = 0.0;
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const SampleGeneration& g = parts[k];
+        const SamplePreparationReport& r = reports[k];
+        const double v = (g.box_max.x() - g.box_min.x()) * (g.box_max.y() - g.box_min.y()) * filled_height(g);
+        total.method = r.method;
+        total.porosity += v * r.porosity;
+        total.surface = std::max(total.surface, r.surface);
+        total.unbalanced_force_ratio = std::max(total.unbalanced_force_ratio, r.unbalanced_force_ratio);
+        total.steps += r.steps;
+        total.levelled += r.levelled;
+        if (!r.converged) {
+          total.converged = false;
+          total.message = r.message;
+        }
+        volume += v;
+      }
+      total.porosity /= volume;
+      preparation_ = total;
+    }
   } else if (sample.source == SampleSource::kGenerate) {
     generate_lattice_sample(*sample.generate, particle, de_->materials(), de_->particles());
   } else {

@@ -41,6 +41,23 @@ void restore_checkpoint(scene::Scene& scene, const Checkpoint& c);
 std::unique_ptr<scene::Scene> resume_scene(const scene::CaseDescription& description, const Checkpoint& c);
 
 void write_checkpoint(const std::string& path, const Checkpoint& c);
+
+/// A checkpoint of a deposit's preparation, written between two settled layers, before the output
+/// file exists: `--resume` continues the preparation bit for bit, then runs the stages.
+struct PreparationCheckpoint {
+  std::string case_effective;  ///< the validated case with defaults (must match on resume)
+  scene::PreparationProgress progress;
+};
+
+/// What a checkpoint file holds: a run between two steps, or a preparation between two layers.
+enum class CheckpointKind { kRun, kPreparation };
+/// Throws InputError if `path` is missing or not a fedem checkpoint.
+CheckpointKind checkpoint_kind(const std::string& path);
+
+/// Written through a temporary file and a rename, as write_checkpoint.
+void write_preparation_checkpoint(const std::string& path, const PreparationCheckpoint& c);
+/// Throws InputError if the file is missing or malformed, or belongs to another case.
+PreparationCheckpoint read_preparation_checkpoint(const std::string& path, const scene::CaseDescription& description);
 /// Read the checkpoint of a run of `description`. Throws InputError if the file is missing or malformed.
 Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription& description);
 

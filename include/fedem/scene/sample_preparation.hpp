@@ -6,11 +6,14 @@
 /// generation box (frictionless: walls only confine, paper §3.2), then the spheres' positions
 /// and radii are handed to the scene, which starts them with fresh contacts (no tangential
 /// history) inside its own walls.
+#include <functional>
 #include <string>
 
+#include "fedem/de/deposition.hpp"
 #include "fedem/de/material.hpp"
 #include "fedem/de/particles.hpp"
 #include "fedem/de/size_distribution.hpp"
+#include "fedem/de/solver_state.hpp"
 #include "fedem/scene/case_description.hpp"
 
 namespace fedem::scene {
@@ -35,10 +38,31 @@ de::SizeDistribution diameter_distribution(const SampleGeneration& g);
 /// Expected number of spheres of a pack or deposit generation (memory estimate).
 long prepared_particle_count(const SampleGeneration& g);
 
+/// A deposit stopped between two settled layers: what continues it bit for bit (checkpoints of
+/// a long preparation). Each layer draws from a seed of its own index, so the preparation
+/// solver's state and the counters are all there is.
+struct DepositProgress {
+  int layers_done = 0;      ///< layers settled so far
+  long steps = 0;           ///< DE steps of those layers
+  bool converged = true;    ///< every one of them settled
+  de::LayerReport last;     ///< the report of the last of them (a deposit that ends with it reports it)
+  de::SolverState solver;   ///< the preparation solver after the last of them
+};
+
+/// Optional hooks of a deposit preparation. `resume` continues an earlier preparation of the same
+/// generation from its progress; `after_layer` is called after every settled layer with the
+/// counters (`solver` left empty) and the preparation solver, whose save_state() completes
+/// them. `after_layer` may throw to stop the preparation (fedem-run's checkpoint and interrupt).
+struct DepositHooks {
+  const DepositProgress* resume = nullptr;
+  std::function<void(const DepositProgress& counters, const de::Solver& preparation)> after_layer;
+};
+
 /// Prepare the sample and append its spheres (material `material_id` of `materials`) to
 /// `particles`. `run` gives the damping and time-step settings; gravity is used by deposit.
+/// `hooks` apply to deposits only (a pack has no point between which to stop).
 SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de::Material& particle, const RunSettings& run,
                                              int material_id, const de::MaterialTable& materials,
-                                             de::ParticleSet& particles);
+                                             de::ParticleSet& particles, const DepositHooks& hooks = {});
 
 }  // namespace fedem::scene

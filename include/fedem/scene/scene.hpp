@@ -3,6 +3,7 @@
 /// without a sample has no DE solver, a case without a mesh no FE solver and no interface
 /// facets; a case with both is stepped by the coupled solver (one scene step = one FE step of
 /// n DE steps). Also measures the time series the case asked for.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,11 +26,32 @@ struct SampleSetup {
   Index cleared = 0;                                   ///< spheres removed where the mesh is
 };
 
+/// A sample preparation stopped between two settled layers of a deposit (checkpoints of a long
+/// preparation, fedem::io::write_preparation_checkpoint). With coupling.sample_placement split the
+/// sand is prepared slab by slab: the finished slabs' spheres are already the scene's.
+struct PreparationProgress {
+  int part = 0;                                     ///< slab in progress (0 for an undivided sample)
+  std::vector<SamplePreparationReport> parts_done;  ///< reports of the slabs before it
+  de::ParticleSet spheres_done;                     ///< the scene's spheres from those slabs
+  DepositProgress deposit;                          ///< the slab in progress
+};
+
+/// Hooks into a scene's sample preparation (deposits only). `resume` continues a saved
+/// preparation of the same case. After every settled layer, if `checkpoint_due` says so,
+/// `checkpoint` receives the progress; it may throw to stop the set-up (an interrupt).
+struct PreparationHooks {
+  const PreparationProgress* resume = nullptr;
+  std::function<bool()> checkpoint_due;
+  std::function<void(const PreparationProgress&)> checkpoint;
+};
+
 class Scene {
  public:
   /// Build the solvers (loads a text sample, generates one, constrains node sets). Throws
   /// InputError for a sample or mesh that the solvers refuse.
   explicit Scene(const CaseDescription& description);
+  /// As above, with hooks into a deposit's preparation (a checkpoint after a layer, a resume).
+  Scene(const CaseDescription& description, const PreparationHooks& hooks);
   /// Build the solvers of a resumed run: the spheres are `particles` (a checkpoint's), the sample
   /// is neither prepared, read nor cleared again, and `setup` is what the interrupted run's
   /// set-up recorded. The solver states are restored afterwards (fedem::io::resume_scene).
@@ -132,8 +154,8 @@ class Scene {
     int index = 0;      // wall or constraint group
     int component = 0;  // x, y, z of a set force
   };
-  void build(const de::ParticleSet* restored, const SampleSetup* setup);
-  void build_de(const de::ParticleSet* restored);
+  void build(const de::ParticleSet* restored, const SampleSetup* setup, const PreparationHooks& hooks);
+  void build_de(const de::ParticleSet* restored, const PreparationHooks& hooks);
   void build_fe();
   void build_columns();
   [[nodiscard]] double layer_deflection(int layer) const;
