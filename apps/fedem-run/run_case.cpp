@@ -318,6 +318,10 @@ int run_case_main(int argc, char** argv) {
         throw InputError(output + ": no checkpoint (" + checkpoint + ") to resume from");
       if (!resume && !overwrite && std::filesystem::exists(output))
         throw InputError(output + ": the output file exists (use --overwrite to replace it, or --resume)");
+      // A checkpoint without its output is a sample preparation's: hours of raining, kept too.
+      if (!resume && !overwrite && std::filesystem::exists(checkpoint))
+        throw InputError(checkpoint + ": an unfinished run's checkpoint exists (continue it with --resume, or start "
+                                      "again with --overwrite)");
     }
     scene::CaseDescription c = io::load_case(case_path, sets);
     if (vm.count("list-references")) {

@@ -3,16 +3,23 @@
 //    undivided deposit's first layers (the same spheres, bit for bit) levelled at the grid's
 //    lower face, the sand above lies on the grid's upper face, nothing reaches into the grid's
 //    thickness, and the top is levelled at the deposit's nominal height.
+//  - A split deposit stopped by a checkpoint after any of its layers (in the slab under the grid,
+//    at the slab's end, in the slab above) and resumed from the checkpoint file is the
+//    uninterrupted deposit, bit for bit (fedem-run --checkpoint-every, Ctrl-C while raining).
 //  - A footing placed on the surface touches the nearest sphere under it and overlaps none
 //    (checked with the wall's own nearest-point geometry); its base has its own friction.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <string>
 
+#include "fedem/core/error.hpp"
 #include "fedem/io/case_loader.hpp"
+#include "fedem/io/checkpoint.hpp"
 #include "fedem/scene/scene.hpp"
 
 using fedem::Index;
@@ -101,6 +108,51 @@ TEST(FootingSample, SplitDepositKeepsTheUndividedDepositUnderTheGridLevelledAtIt
     ++kept;
   }
   EXPECT_EQ(kept, below);
+}
+
+TEST(FootingSample, SplitDepositResumedFromACheckpointAfterAnyLayerIsTheUninterruptedDeposit) {
+  const auto c = fedem::io::load_case_text(kMaterials + sample(3) + kGrid, "split.yaml");
+  const fedem::scene::Scene whole(c);
+  const auto& p = whole.de().particles();
+  const std::string file =
+      (std::filesystem::temp_directory_path() / ("fedem_split_preparation_" + std::to_string(::getpid()) + ".h5")).string();
+  struct Stop {};
+  // Layers 1 and 2 lie under the grid (the cut after 2 ends that slab); layer 3 is rained onto it.
+  for (int cut = 1; cut <= 3; ++cut) {
+    SCOPED_TRACE("cut after layer " + std::to_string(cut));
+    int layers = 0;
+    fedem::scene::PreparationHooks stop;
+    stop.checkpoint_due = [&] { return ++layers == cut; };
+    stop.checkpoint = [&](const fedem::scene::PreparationProgress& progress) {
+      fedem::io::write_preparation_checkpoint(file, {c.effective, progress});
+      throw Stop{};
+    };
+    EXPECT_THROW(fedem::scene::Scene(c, stop), Stop);
+    const fedem::io::PreparationCheckpoint saved = fedem::io::read_preparation_checkpoint(file, c);
+    EXPECT_EQ(saved.progress.part, cut <= 2 ? 0 : 1);
+    EXPECT_EQ(saved.progress.deposit.layers_done, cut <= 2 ? cut : 1);
+    fedem::scene::PreparationHooks resume;
+    resume.resume = &saved.progress;
+    const fedem::scene::Scene resumed(c, resume);
+    const auto& q = resumed.de().particles();
+    ASSERT_EQ(q.size(), p.size());
+    for (Index i = 0; i < p.size(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      ASSERT_EQ(q.position[k], p.position[k]) << "sphere " << i;
+      ASSERT_EQ(q.radius[k], p.radius[k]) << "sphere " << i;
+    }
+    const auto &a = *whole.sample_preparation(), &b = *resumed.sample_preparation();
+    EXPECT_EQ(b.steps, a.steps);
+    EXPECT_EQ(b.porosity, a.porosity);
+    EXPECT_EQ(b.surface, a.surface);
+    EXPECT_EQ(b.unbalanced_force_ratio, a.unbalanced_force_ratio);
+    EXPECT_EQ(b.levelled, a.levelled);
+    EXPECT_EQ(b.converged, a.converged);
+  }
+  // The checkpoint belongs to its case: another one is refused.
+  const auto other = fedem::io::load_case_text(kMaterials + sample(3) + kGrid + "run: {local_damping: 0.3}\n", "other.yaml");
+  EXPECT_THROW(fedem::io::read_preparation_checkpoint(file, other), fedem::InputError);
+  std::filesystem::remove(file);
 }
 
 TEST(FootingSample, FootingPlacedOnTheSurfaceTouchesTheNearestSphereAndHasItsOwnFriction) {

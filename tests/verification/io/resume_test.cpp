@@ -69,20 +69,24 @@ std::map<std::string, std::string> datasets(const std::string& file, const std::
 /// `files`: further files the case reads (name, text). `before_resume` runs between the
 /// interrupted run and the resume; with `resumed_output`, the resume is not quiet and its screen
 /// output is stored there.
-void expect_resume_identical(const std::string& case_text, long step, const std::string& extra = "",
-                             const std::vector<std::pair<std::string, std::string>>& files = {},
-                             const std::function<void(const ScratchDir&)>& before_resume = {},
-                             std::string* resumed_output = nullptr) {
+/// `cut`: the option that interrupts the run (a step, or a number of deposited layers).
+void expect_resume_identical_after(const std::string& case_text, const std::string& cut_option, const std::string& extra = "",
+                                   const std::vector<std::pair<std::string, std::string>>& files = {},
+                                   const std::function<void(const ScratchDir&)>& before_resume = {},
+                                   std::string* resumed_output = nullptr) {
   ScratchDir dir;
   write_file(dir.file("case.yaml"), case_text);
   for (const auto& [name, text] : files) write_file(dir.file(name), text);
   const auto full = run_fedem(dir.path().string(), "case.yaml -o full.h5 -q " + extra);
   ASSERT_EQ(full.status, 0) << full.output;
-  const auto cut = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q --test-interrupt-at-step " + std::to_string(step) + " " + extra);
+  const auto cut = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q " + cut_option + " " + extra);
   ASSERT_EQ(cut.status, 130) << cut.output;
   ASSERT_TRUE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));
-  // Without --resume the interrupted output is protected like any other.
-  EXPECT_EQ(run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q").status, 2);
+  // Without --resume the interrupted output (or a preparation's checkpoint) is protected like
+  // any other output.
+  const auto again = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q");
+  EXPECT_EQ(again.status, 2) << again.output;
+  ASSERT_TRUE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));
   if (before_resume) before_resume(dir);
   const auto resumed = run_fedem(dir.path().string(), std::string("case.yaml -o cut.h5 ") + (resumed_output ? "" : "-q ") +
                                                           "--resume " + extra);
@@ -105,6 +109,14 @@ void expect_resume_identical(const std::string& case_text, long step, const std:
   const auto other = run_fedem(dir.path().string(), "case.yaml -o full.h5 -q --resume --set run.local_damping=0.3 " + extra);
   EXPECT_EQ(other.status, 2) << other.output;
   EXPECT_NE(other.output.find("the case differs from the one the checkpoint was written for"), std::string::npos) << other.output;
+}
+
+void expect_resume_identical(const std::string& case_text, long step, const std::string& extra = "",
+                             const std::vector<std::pair<std::string, std::string>>& files = {},
+                             const std::function<void(const ScratchDir&)>& before_resume = {},
+                             std::string* resumed_output = nullptr) {
+  expect_resume_identical_after(case_text, "--test-interrupt-at-step " + std::to_string(step), extra, files, before_resume,
+                                resumed_output);
 }
 
 TEST(Resume, DeCaseInterruptedInsideTheSecondStage) {
@@ -215,6 +227,88 @@ TEST(Resume, DepositedSampleIsRestoredNotDepositedAgain) {
   std::string resumed;
   expect_resume_identical(deposit_case, 2500, "", {}, {}, &resumed);
   EXPECT_NE(resumed.find("(restored from the checkpoint, not prepared again)"), std::string::npos) << resumed;
+}
+
+/// Three layers of the footing sand (10.2 mm spheres) rained into a 50 × 50 mm plan, then a
+/// servo lid: about 180 spheres.
+std::string three_layer_deposit_case() {
+  return "run: {threads: 1}\n"
+         "materials:\n"
+         "  particle: {young_modulus: 3.8e7, stiffness_ratio: 0.25, friction_angle: 34.216, rolling_stiffness: 0.01,\n"
+         "             rolling_limit: 0.1, density: 2650}\n"
+         "  wall: {young_modulus: 3.8e7}\n"
+         "sample:\n"
+         "  source: generate\n"
+         "  generate: {method: deposit, box_min: [0, 0, 0], box_max: [0.05, 0.05, 0.3], distribution: normal,\n"
+         "             mean_radius: 5.1e-3, radius_spread: 1.0e-3, seed: 2, deposit: {layers: 3, layer_thickness: 0.025}}\n"
+         "box: {min: [0, 0, 0], max: [0.05, 0.05, 0.11]}\n"
+         "stages:\n"
+         "  - {name: settle, limits: {max_steps: 1500}, check_every: 500}\n"
+         "  - name: press\n"
+         "    walls: [{wall: z_max, control: servo, stress: 5000}]\n"
+         "    limits: {max_steps: 2000}\n"
+         "    check_every: 500\n"
+         "outputs: {every_steps: 250}\n";
+}
+
+/// The "sample: deposited, porosity …, N DE steps" line of a run's screen output.
+std::string sample_line(const std::string& output) {
+  const std::size_t a = output.find("sample: deposited");
+  if (a == std::string::npos) return "";
+  const std::size_t b = output.find(" DE steps", a);
+  return output.substr(a, b == std::string::npos ? std::string::npos : b - a);
+}
+
+TEST(Resume, DepositInterruptedBetweenLayersContinuesItsPreparation) {
+  // Interrupted after the first layer has settled, the run writes a preparation checkpoint and no
+  // output; the resume rains the other two layers and runs the stages. Every dataset equals the
+  // uninterrupted run's, and so do the preparation's porosity and step count.
+  const std::string c = three_layer_deposit_case();
+  std::string resumed;
+  expect_resume_identical_after(c, "--test-interrupt-after-layers 1", "", {}, [](const ScratchDir& dir) {
+    EXPECT_FALSE(std::filesystem::exists(dir.file("cut.h5"))) << "an output was written before the sample was prepared";
+  }, &resumed);
+  EXPECT_NE(resumed.find("(the preparation continued from its checkpoint)"), std::string::npos) << resumed;
+  ScratchDir dir;
+  write_file(dir.file("case.yaml"), c);
+  const auto full = run_fedem(dir.path().string(), "case.yaml -o full.h5");
+  ASSERT_EQ(full.status, 0) << full.output;
+  EXPECT_FALSE(sample_line(full.output).empty()) << full.output;
+  EXPECT_EQ(sample_line(resumed), sample_line(full.output));
+}
+
+TEST(Resume, DepositInterruptedAfterItsLastLayerReportsThatLayer) {
+  // The cut after the last layer: nothing is left to rain, and the resumed preparation must
+  // report the saved last layer (porosity, surface), not an empty deposit.
+  const std::string c = three_layer_deposit_case();
+  std::string resumed;
+  expect_resume_identical_after(c, "--test-interrupt-after-layers 3", "", {}, {}, &resumed);
+  ScratchDir dir;
+  write_file(dir.file("case.yaml"), c);
+  const auto full = run_fedem(dir.path().string(), "case.yaml -o full.h5");
+  ASSERT_EQ(full.status, 0) << full.output;
+  EXPECT_EQ(sample_line(resumed), sample_line(full.output));
+}
+
+TEST(Resume, PeriodicCheckpointsLeaveTheRunUnchanged) {
+  // --checkpoint-every with a period shorter than a step: a checkpoint after every layer, one
+  // before the first stage, and one at every convergence check; the run goes on each time and
+  // must write what a run without them writes, and leave no checkpoint behind.
+  ScratchDir dir;
+  write_file(dir.file("case.yaml"), three_layer_deposit_case());
+  ASSERT_EQ(run_fedem(dir.path().string(), "case.yaml -o plain.h5 -q").status, 0);
+  const auto periodic = run_fedem(dir.path().string(), "case.yaml -o periodic.h5 -q --checkpoint-every 1e-9");
+  ASSERT_EQ(periodic.status, 0) << periodic.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("periodic.h5.checkpoint")));
+  for (const char* group : {"/series", "/stages", "/snapshots"}) {
+    const auto a = datasets(dir.file("plain.h5"), group), b = datasets(dir.file("periodic.h5"), group);
+    ASSERT_FALSE(a.empty()) << group;
+    ASSERT_EQ(a.size(), b.size()) << group;
+    for (const auto& [name, bytes] : a) EXPECT_TRUE(b.count(name) && bytes == b.at(name)) << name << " differs";
+  }
+  const auto bad = run_fedem(dir.path().string(), "case.yaml -o other.h5 -q --checkpoint-every 0");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--checkpoint-every must be > 0"), std::string::npos) << bad.output;
 }
 
 }  // namespace
