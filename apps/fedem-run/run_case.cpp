@@ -16,6 +16,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "fedem/build_info.hpp"
@@ -162,8 +163,9 @@ void print_bearing_capacity(std::ostream& o, const io::RunSummary& s, const std:
 void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<scene::StageResult>& stages,
                    const std::vector<scene::ReferenceSpec>& refs) {
   o << "\n---- summary ----\n" << std::setprecision(4);
-  o << "wall time        " << s.wall_seconds << " s\n"
-    << "CPU time         " << s.cpu_seconds << " s\n"
+  const std::string over = s.processes > 1 ? " (over " + std::to_string(s.processes) + " processes: the run was resumed)" : "";
+  o << "wall time        " << s.wall_seconds << " s" << over << "\n"
+    << "CPU time         " << s.cpu_seconds << " s" << over << "\n"
     << "particles        " << s.particles << "\n"
     << "elements         " << s.elements << "\n"
     << "DE steps         " << s.de_steps << "\n"
@@ -191,6 +193,7 @@ void write_summary_json(const std::string& path, const io::RunSummary& s, const 
   std::ofstream o(path);
   if (!o) throw Error("cannot write the summary " + path);
   o << "{\n  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n  \"cpu_seconds\": " << json_number(s.cpu_seconds)
+    << ",\n  \"processes\": " << s.processes
     << ",\n  \"particles\": " << s.particles << ",\n  \"elements\": " << s.elements << ",\n  \"de_steps\": " << s.de_steps
     << ",\n  \"fe_steps\": " << s.fe_steps << ",\n  \"stages\": [";
   for (std::size_t k = 0; k < stages.size(); ++k) {
@@ -350,6 +353,15 @@ int run_case_main(int argc, char** argv) {
                                 "(use --overwrite to replace the output)");
     const int n_threads = threads >= 0 ? threads : c.run.threads;
     if (n_threads > 0) set_thread_count(n_threads);
+    // Run time over all the run's processes: what the checkpoint carries plus this process's.
+    double wall_before = 0.0, cpu_before = 0.0;
+    int processes = 1;
+    if (saved) std::tie(wall_before, cpu_before, processes) = std::make_tuple(saved->wall_seconds, saved->cpu_seconds, saved->processes + 1);
+    if (saved_preparation)
+      std::tie(wall_before, cpu_before, processes) =
+          std::make_tuple(saved_preparation->wall_seconds, saved_preparation->cpu_seconds, saved_preparation->processes + 1);
+    auto wall_so_far = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+    auto cpu_so_far = [&] { return cpu_before + static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC; };
 
     using Clock = std::chrono::steady_clock;
     const auto checkpoint_period = std::chrono::duration<double>(60.0 * checkpoint_minutes);
@@ -365,8 +377,18 @@ int run_case_main(int argc, char** argv) {
       if (interrupt_after_layers >= 0 && ++layers_seen >= interrupt_after_layers) g_interrupted.store(true);
       return g_interrupted.load() || periodic_due();
     };
+    const auto preparation_start = Clock::now();
+    if (!quiet)
+      hooks.layer_settled = [&](int part, int parts, int layers, const scene::DepositProgress& d) {
+        const double minutes = std::chrono::duration<double>(Clock::now() - preparation_start).count() / 60.0;
+        std::cerr << "preparing the sample: " << (parts > 1 ? "slab " + std::to_string(part + 1) + "/" + std::to_string(parts) + ", " : "")
+                  << "layer " << d.layers_done << "/" << layers << (d.last.settled ? " settled" : " NOT settled") << " after "
+                  << d.last.steps << " steps (" << d.last.particles << " spheres, surface " << std::setprecision(4)
+                  << d.last.surface << " m, unbalanced force " << std::setprecision(3) << d.last.unbalanced_force_ratio
+                  << "), " << std::setprecision(3) << minutes << " min" << (saved_preparation ? " since the resume" : "") << std::endl;
+      };
     hooks.checkpoint = [&](const scene::PreparationProgress& p) {
-      io::write_preparation_checkpoint(checkpoint, {c.effective, p});
+      io::write_preparation_checkpoint(checkpoint, {c.effective, p, wall_so_far(), cpu_so_far(), processes});
       last_checkpoint = Clock::now();
       if (g_interrupted.load()) throw PreparationInterrupted{p.deposit.layers_done};
     };
@@ -402,7 +424,11 @@ int run_case_main(int argc, char** argv) {
     }
     scene::StageRunner runner(scene, *writer, saved ? saved->runner : scene::RunnerState{});
     auto write_run_checkpoint = [&] {
-      io::write_checkpoint(checkpoint, io::make_checkpoint(scene, runner.state()));
+      io::Checkpoint saving = io::make_checkpoint(scene, runner.state());
+      saving.wall_seconds = wall_so_far();
+      saving.cpu_seconds = cpu_so_far();
+      saving.processes = processes;
+      io::write_checkpoint(checkpoint, saving);
       writer->flush();
       last_checkpoint = Clock::now();
     };
@@ -432,8 +458,9 @@ int run_case_main(int argc, char** argv) {
     }
 
     io::RunSummary s;
-    s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    s.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    s.wall_seconds = wall_so_far();
+    s.cpu_seconds = cpu_so_far();
+    s.processes = processes;
     s.particles = scene.has_de() ? scene.de().particles().size() : 0;
     s.elements = scene.has_fe() ? scene.fe().mesh().element_count() : 0;
     s.de_steps = scene.has_de() ? scene.de().step_count() : 0;

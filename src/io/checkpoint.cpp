@@ -86,6 +86,21 @@ de::ContactList get_contacts(hid_t parent, const std::string& name) {
   return c;
 }
 
+void put_run_time(hid_t f, double wall, double cpu, int processes) {
+  detail::write_attribute(f, "wall_seconds", wall);
+  detail::write_attribute(f, "cpu_seconds", cpu);
+  detail::write_attribute(f, "processes", static_cast<long>(processes));
+}
+
+/// Absent in checkpoints written before the run time was kept: counted from zero.
+template <class C>
+void get_run_time(hid_t f, C& c) {
+  if (H5Aexists(f, "wall_seconds") <= 0) return;
+  c.wall_seconds = detail::read_double_attribute(f, "wall_seconds");
+  c.cpu_seconds = detail::read_double_attribute(f, "cpu_seconds");
+  c.processes = static_cast<int>(detail::read_long_attribute(f, "processes"));
+}
+
 void put_particles(hid_t parent, const std::string& name, const de::ParticleSet& ps) {
   H5Handle p = detail::create_group(parent, name);
   put_vec3s(p.get(), "position", ps.position);
@@ -549,6 +564,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     if (!f.valid()) throw Error("cannot create checkpoint " + tmp);
     detail::write_attribute(f.get(), "format", std::string(kRunFormat));
     detail::write_attribute(f.get(), "case_effective", c.case_effective);
+    put_run_time(f.get(), c.wall_seconds, c.cpu_seconds, c.processes);
     put_runner(f.get(), c.runner);
     detail::write_attribute(f.get(), "footing_moving", static_cast<long>(c.protocol.footing_moving));
     detail::write_attribute(f.get(), "footing_target", c.protocol.footing_target);
@@ -606,6 +622,7 @@ void write_preparation_checkpoint(const std::string& path, const PreparationChec
     const scene::PreparationProgress& p = c.progress;
     detail::write_attribute(f.get(), "format", std::string(kPreparationFormat));
     detail::write_attribute(f.get(), "case_effective", c.case_effective);
+    put_run_time(f.get(), c.wall_seconds, c.cpu_seconds, c.processes);
     detail::write_attribute(f.get(), "part", static_cast<long>(p.part));
     detail::write_attribute(f.get(), "parts_done", static_cast<long>(p.parts_done.size()));
     for (std::size_t k = 0; k < p.parts_done.size(); ++k) {
@@ -643,6 +660,7 @@ PreparationCheckpoint read_preparation_checkpoint(const std::string& path, const
     c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
     if (c.case_effective != description.effective)
       throw InputError(description.source + ": the case differs from the one the checkpoint was written for");
+    get_run_time(f.get(), c);
     scene::PreparationProgress& p = c.progress;
     p.part = static_cast<int>(detail::read_long_attribute(f.get(), "part"));
     const long done = detail::read_long_attribute(f.get(), "parts_done");
@@ -682,6 +700,7 @@ Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription
     if (detail::read_string_attribute(f.get(), "format") != kRunFormat)
       throw InputError(path + ": not a fedem checkpoint");
     c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
+    get_run_time(f.get(), c);
     c.runner = get_runner(f.get());
     c.protocol.footing_moving = detail::read_long_attribute(f.get(), "footing_moving") != 0;
     c.protocol.footing_target = detail::read_double_attribute(f.get(), "footing_target");

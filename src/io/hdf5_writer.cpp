@@ -325,6 +325,7 @@ void Hdf5Writer::write_summary(const RunSummary& s) {
   H5Handle g = detail::create_group(f, "summary");
   detail::write_attribute(g.get(), "wall_seconds", s.wall_seconds);
   detail::write_attribute(g.get(), "cpu_seconds", s.cpu_seconds);
+  detail::write_attribute(g.get(), "processes", static_cast<long>(s.processes));
   detail::write_attribute(g.get(), "particles", s.particles);
   detail::write_attribute(g.get(), "elements", s.elements);
   detail::write_attribute(g.get(), "de_steps", s.de_steps);

@@ -225,9 +225,11 @@ void Scene::build_de(const de::ParticleSet* restored, const PreparationHooks& ho
     for (std::size_t k = first; k < parts.size(); ++k) {
       DepositHooks dh;
       if (hooks.resume != nullptr && k == first) dh.resume = &hooks.resume->deposit;
-      if (hooks.checkpoint)
+      if (hooks.checkpoint || hooks.layer_settled)
         dh.after_layer = [&](const DepositProgress& counters, const de::Solver& prep) {
-          if (hooks.checkpoint_due && !hooks.checkpoint_due()) return;
+          if (hooks.layer_settled)
+            hooks.layer_settled(static_cast<int>(k), static_cast<int>(parts.size()), parts[k].deposit.layers, counters);
+          if (!hooks.checkpoint || (hooks.checkpoint_due && !hooks.checkpoint_due())) return;
           PreparationProgress p;
           p.part = static_cast<int>(k);
           p.parts_done = reports;

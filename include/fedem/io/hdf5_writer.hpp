@@ -43,8 +43,9 @@ namespace fedem::io {
 
 /// What the summary group and the summary table hold.
 struct RunSummary {
-  double wall_seconds = 0.0;
-  double cpu_seconds = 0.0;
+  double wall_seconds = 0.0;  ///< over all the run's processes (a resumed run: its earlier parts too) [s]
+  double cpu_seconds = 0.0;   ///< same [s]
+  int processes = 1;          ///< processes the run took (1 + resumes)
   long particles = 0;
   long elements = 0;
   long de_steps = 0;

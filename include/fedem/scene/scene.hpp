@@ -37,10 +37,12 @@ struct PreparationProgress {
 };
 
 /// Hooks into a scene's sample preparation (deposits only). `resume` continues a saved
-/// preparation of the same case. After every settled layer, if `checkpoint_due` says so,
-/// `checkpoint` receives the progress; it may throw to stop the set-up (an interrupt).
+/// preparation of the same case. After every settled layer `layer_settled` is told which slab
+/// (of how many) and its counters (the solver state left empty); then, if `checkpoint_due` says
+/// so, `checkpoint` receives the progress; it may throw to stop the set-up (an interrupt).
 struct PreparationHooks {
   const PreparationProgress* resume = nullptr;
+  std::function<void(int part, int parts, int layers, const DepositProgress& counters)> layer_settled;
   std::function<bool()> checkpoint_due;
   std::function<void(const PreparationProgress&)> checkpoint;
 };

@@ -65,6 +65,22 @@ std::map<std::string, std::string> datasets(const std::string& file, const std::
   return out;
 }
 
+/// A long attribute of `group` (−1 if absent).
+long long_attribute(const std::string& file, const std::string& group, const std::string& name) {
+  long value = -1;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return value;
+  const hid_t g = H5Gopen2(f, group.c_str(), H5P_DEFAULT);
+  if (g >= 0 && H5Aexists(g, name.c_str()) > 0) {
+    const hid_t a = H5Aopen(g, name.c_str(), H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_LONG, &value);
+    H5Aclose(a);
+  }
+  if (g >= 0) H5Gclose(g);
+  H5Fclose(f);
+  return value;
+}
+
 /// Run uninterrupted and interrupted-at-`step` + resumed; compare everything bitwise.
 /// `files`: further files the case reads (name, text). `before_resume` runs between the
 /// interrupted run and the resume; with `resumed_output`, the resume is not quiet and its screen
@@ -93,6 +109,9 @@ void expect_resume_identical_after(const std::string& case_text, const std::stri
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   if (resumed_output) *resumed_output = resumed.output;
   EXPECT_FALSE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));  // removed once finished
+  // The summary's run time is the sum over both processes, and says so.
+  EXPECT_EQ(long_attribute(dir.file("full.h5"), "/summary", "processes"), 1);
+  EXPECT_EQ(long_attribute(dir.file("cut.h5"), "/summary", "processes"), 2);
   for (const char* group : {"/series", "/stages", "/snapshots"}) {
     const auto a = datasets(dir.file("full.h5"), group), b = datasets(dir.file("cut.h5"), group);
     ASSERT_FALSE(a.empty()) << group;
