@@ -25,6 +25,7 @@
 #include "fedem/io/case_loader.hpp"
 #include "fedem/io/case_schema.hpp"
 #include "fedem/io/checkpoint.hpp"
+#include "fedem/io/deposit_cache.hpp"
 #include "fedem/io/hdf5_writer.hpp"
 #include "fedem/io/output_reader.hpp"
 #include "fedem/scene/bearing_capacity.hpp"
@@ -243,7 +244,7 @@ int run_case_main(int argc, char** argv) {
       "the next layer of a deposit; continue with --resume).\n"
       "Case keys: docs/case_reference.md (or --schema-markdown).\n"
       "Demonstrations: fedem-run --demo pullout-sand --help\n\nOptions");
-  std::string output, summary_path;
+  std::string output, summary_path, deposit_cache;
   std::vector<std::string> sets;
   int threads = -1;
   long interrupt_at = -1;
@@ -257,6 +258,10 @@ int run_case_main(int argc, char** argv) {
       ("set", po::value<std::vector<std::string>>(&sets)->composing(), "override a case key: --set key.path=value (repeatable)")
       ("check", "validate the case and the memory estimate, then exit")
       ("resume", "continue an interrupted run from its checkpoint")
+      ("deposit-cache", po::value<std::string>(&deposit_cache),
+       "a folder of settled deposit beds shared between runs: a deposit starts from the deepest stored bed of the "
+       "same sand and settings, and stores its own after every layer (the footing cases N = 0, 1, 2 rain the same "
+       "first layers)")
       ("checkpoint-every", po::value<double>(&checkpoint_minutes),
        "also write the checkpoint every MINUTES of wall time (after a deposit's layers, once the sample is "
        "prepared, and between steps), so that a killed run can be resumed")
@@ -387,6 +392,18 @@ int run_case_main(int argc, char** argv) {
                   << d.last.surface << " m, unbalanced force " << std::setprecision(3) << d.last.unbalanced_force_ratio
                   << "), " << std::setprecision(3) << minutes << " min" << (saved_preparation ? " since the resume" : "") << std::endl;
       };
+    std::optional<io::DepositCache> cache;
+    if (!deposit_cache.empty()) {
+      cache.emplace(deposit_cache);
+      hooks.find_bed = [&](const std::string& key, int max_layers) {
+        std::optional<scene::DepositProgress> bed = cache->find(key, max_layers);
+        if (bed && !quiet)
+          std::cerr << "preparing the sample: " << bed->layers_done << " of " << max_layers
+                    << " layers from the deposit cache (" << cache->file(key, bed->layers_done).string() << ")" << std::endl;
+        return bed;
+      };
+      hooks.store_bed = [&](const std::string& key, const scene::DepositProgress& bed) { cache->store(key, bed); };
+    }
     hooks.checkpoint = [&](const scene::PreparationProgress& p) {
       io::write_preparation_checkpoint(checkpoint, {c.effective, p, wall_so_far(), cpu_so_far(), processes});
       last_checkpoint = Clock::now();

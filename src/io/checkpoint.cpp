@@ -14,6 +14,7 @@ namespace {
 
 constexpr const char* kRunFormat = "fedem-checkpoint";
 constexpr const char* kPreparationFormat = "fedem-preparation-checkpoint";
+constexpr const char* kBedFormat = "fedem-deposit-bed";
 
 // ---- Flattening helpers: every double is stored as a float64 (bit exact) -------------------
 
@@ -597,7 +598,73 @@ std::vector<std::string> split_lines(const std::string& s) {
   return v;
 }
 
+void put_deposit(hid_t f, const scene::DepositProgress& p) {
+  H5Handle d = detail::create_group(f, "deposit");
+  detail::write_attribute(d.get(), "layers_done", static_cast<long>(p.layers_done));
+  detail::write_attribute(d.get(), "steps", p.steps);
+  detail::write_attribute(d.get(), "converged", static_cast<long>(p.converged));
+  const de::LayerReport& l = p.last;
+  detail::write_attribute(d.get(), "last_layer", static_cast<long>(l.layer));
+  detail::write_attribute(d.get(), "last_added", static_cast<long>(l.added));
+  detail::write_attribute(d.get(), "last_particles", static_cast<long>(l.particles));
+  detail::write_attribute(d.get(), "last_surface", l.surface);
+  detail::write_attribute(d.get(), "last_bed_porosity", l.bed_porosity);
+  detail::write_attribute(d.get(), "last_unbalanced_force", l.unbalanced_force_ratio);
+  detail::write_attribute(d.get(), "last_steps", l.steps);
+  detail::write_attribute(d.get(), "last_settled", static_cast<long>(l.settled));
+  std::vector<std::string> walls;
+  for (const de::Wall& w : p.solver.walls) walls.push_back(w.name);
+  detail::write_attribute(d.get(), "wall_names", join_lines(walls));
+  put_de(d.get(), p.solver);
+}
+
+scene::DepositProgress get_deposit(hid_t f) {
+  scene::DepositProgress p;
+  H5Handle d = detail::open_group(f, "deposit");
+  p.layers_done = static_cast<int>(detail::read_long_attribute(d.get(), "layers_done"));
+  p.steps = detail::read_long_attribute(d.get(), "steps");
+  p.converged = detail::read_long_attribute(d.get(), "converged") != 0;
+  de::LayerReport& l = p.last;
+  l.layer = static_cast<int>(detail::read_long_attribute(d.get(), "last_layer"));
+  l.added = static_cast<Index>(detail::read_long_attribute(d.get(), "last_added"));
+  l.particles = static_cast<Index>(detail::read_long_attribute(d.get(), "last_particles"));
+  l.surface = detail::read_double_attribute(d.get(), "last_surface");
+  l.bed_porosity = detail::read_double_attribute(d.get(), "last_bed_porosity");
+  l.unbalanced_force_ratio = detail::read_double_attribute(d.get(), "last_unbalanced_force");
+  l.steps = detail::read_long_attribute(d.get(), "last_steps");
+  l.settled = detail::read_long_attribute(d.get(), "last_settled") != 0;
+  p.solver = get_de(d.get(), split_lines(detail::read_string_attribute(d.get(), "wall_names")));
+  return p;
+}
+
 }  // namespace
+
+void write_deposit_bed(const std::string& path, const std::string& key, const scene::DepositProgress& bed) {
+  const std::string tmp = path + ".partial";
+  {
+    H5Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    if (!f.valid()) throw Error("cannot create the deposit bed " + tmp);
+    detail::write_attribute(f.get(), "format", std::string(kBedFormat));
+    detail::write_attribute(f.get(), "key", key);
+    put_deposit(f.get(), bed);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+scene::DepositProgress read_deposit_bed(const std::string& path, const std::string& key) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such deposit bed");
+  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) throw InputError(path + ": cannot open the deposit bed");
+  try {
+    if (detail::read_string_attribute(f.get(), "format") != kBedFormat) throw InputError(path + ": not a fedem deposit bed");
+    if (detail::read_string_attribute(f.get(), "key") != key) throw InputError(path + ": the bed of another deposit");
+    return get_deposit(f.get());
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(path + ": malformed deposit bed (" + e.what() + ")");
+  }
+}
 
 CheckpointKind checkpoint_kind(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": no checkpoint to resume from");
@@ -630,23 +697,7 @@ void write_preparation_checkpoint(const std::string& path, const PreparationChec
       put_report(g.get(), p.parts_done[k]);
     }
     put_particles(f.get(), "spheres_done", p.spheres_done);
-    H5Handle d = detail::create_group(f.get(), "deposit");
-    detail::write_attribute(d.get(), "layers_done", static_cast<long>(p.deposit.layers_done));
-    detail::write_attribute(d.get(), "steps", p.deposit.steps);
-    detail::write_attribute(d.get(), "converged", static_cast<long>(p.deposit.converged));
-    const de::LayerReport& l = p.deposit.last;
-    detail::write_attribute(d.get(), "last_layer", static_cast<long>(l.layer));
-    detail::write_attribute(d.get(), "last_added", static_cast<long>(l.added));
-    detail::write_attribute(d.get(), "last_particles", static_cast<long>(l.particles));
-    detail::write_attribute(d.get(), "last_surface", l.surface);
-    detail::write_attribute(d.get(), "last_bed_porosity", l.bed_porosity);
-    detail::write_attribute(d.get(), "last_unbalanced_force", l.unbalanced_force_ratio);
-    detail::write_attribute(d.get(), "last_steps", l.steps);
-    detail::write_attribute(d.get(), "last_settled", static_cast<long>(l.settled));
-    std::vector<std::string> walls;
-    for (const de::Wall& w : p.deposit.solver.walls) walls.push_back(w.name);
-    detail::write_attribute(d.get(), "wall_names", join_lines(walls));
-    put_de(d.get(), p.deposit.solver);
+    put_deposit(f.get(), p.deposit);
   }
   std::filesystem::rename(tmp, path);
 }
@@ -669,20 +720,7 @@ PreparationCheckpoint read_preparation_checkpoint(const std::string& path, const
       p.parts_done.push_back(get_report(g.get()));
     }
     p.spheres_done = get_particles(f.get(), "spheres_done");
-    H5Handle d = detail::open_group(f.get(), "deposit");
-    p.deposit.layers_done = static_cast<int>(detail::read_long_attribute(d.get(), "layers_done"));
-    p.deposit.steps = detail::read_long_attribute(d.get(), "steps");
-    p.deposit.converged = detail::read_long_attribute(d.get(), "converged") != 0;
-    de::LayerReport& l = p.deposit.last;
-    l.layer = static_cast<int>(detail::read_long_attribute(d.get(), "last_layer"));
-    l.added = static_cast<Index>(detail::read_long_attribute(d.get(), "last_added"));
-    l.particles = static_cast<Index>(detail::read_long_attribute(d.get(), "last_particles"));
-    l.surface = detail::read_double_attribute(d.get(), "last_surface");
-    l.bed_porosity = detail::read_double_attribute(d.get(), "last_bed_porosity");
-    l.unbalanced_force_ratio = detail::read_double_attribute(d.get(), "last_unbalanced_force");
-    l.steps = detail::read_long_attribute(d.get(), "last_steps");
-    l.settled = detail::read_long_attribute(d.get(), "last_settled") != 0;
-    p.deposit.solver = get_de(d.get(), split_lines(detail::read_string_attribute(d.get(), "wall_names")));
+    p.deposit = get_deposit(f.get());
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {

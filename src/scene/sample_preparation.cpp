@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
+#include "fedem/build_info.hpp"
 #include "fedem/core/error.hpp"
 #include "fedem/de/deposition.hpp"
 #include "fedem/de/packing.hpp"
@@ -63,6 +65,27 @@ long prepared_particle_count(const SampleGeneration& g) {
   return n > 0x1.0p62 ? (1L << 62) : static_cast<long>(std::ceil(n));
 }
 
+std::string deposit_bed_key(const SampleGeneration& g, const de::Material& particle, const RunSettings& run) {
+  if (g.method != PackingMethod::kDeposit || g.deposit.first_layer != 0) return "";
+  std::ostringstream o;
+  o << std::hexfloat;  // exact
+  const DepositGeneration& d = g.deposit;
+  o << "fedem deposit bed 1, fedem " << build::version << "\n"
+    << "plan " << g.box_min.x() << " " << g.box_min.y() << " " << g.box_max.x() << " " << g.box_max.y() << " floor "
+    << g.box_min.z() << "\n"
+    << "distribution " << static_cast<int>(g.distribution) << " mean_radius " << g.mean_radius << " spread "
+    << g.radius_spread << " upscaling " << g.upscaling << " seed " << g.seed << "\n";
+  for (const SievePoint& s : g.sieve) o << "sieve " << s.size << " " << s.passing << "\n";
+  o << "layer_thickness " << d.layer_thickness << " expected_porosity " << d.expected_porosity << " cloud "
+    << d.cloud_solid_fraction << " tolerance " << d.equilibrium_tolerance << " max_steps " << d.max_steps_per_layer
+    << " friction " << d.friction << "\n"
+    << "particle " << particle.density << " " << particle.young_modulus << " " << particle.stiffness_ratio << " "
+    << particle.friction << " " << particle.rolling_stiffness << " " << particle.rolling_limit << "\n"
+    << "run time_step " << run.time_step << " safety " << run.time_step_safety << " gravity " << run.gravity.x() << " "
+    << run.gravity.y() << " " << run.gravity.z() << " damping " << run.local_damping << " skin " << run.skin << "\n";
+  return o.str();
+}
+
 SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de::Material& particle, const RunSettings& run,
                                              int material_id, const de::MaterialTable& materials,
                                              de::ParticleSet& particles, const DepositHooks& hooks) {
@@ -109,6 +132,25 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
         throw InputError("sample.generate.deposit: the saved preparation has " + std::to_string(done.layers_done) +
                          " layers, the case " + std::to_string(d.layers));
       prep.restore_state(hooks.resume->solver);
+      // A bed of another generation with the same key (deposit_bed_key) has the walls of its own
+      // box: the same planes, but the far side walls' points and the walls' areas follow the box
+      // top. Give them this box's (for a resume of this generation this changes nothing).
+      de::Solver own(preparation_settings(run));
+      own.materials().add(raining);
+      const int own_wall = own.materials().add(de::smooth_wall(particle));
+      de::add_box_walls(own, box_of(g), own_wall, /*with_top=*/false);
+      de::SolverState s = prep.save_state();
+      if (s.walls.size() != own.walls().size())
+        throw InputError("sample.generate.deposit: the saved bed's walls do not fit the box");
+      for (std::size_t k = 0; k < s.walls.size(); ++k) {
+        const de::Wall& w = own.walls()[k];
+        if (s.walls[k].normal != w.normal || s.walls[k].name != w.name)
+          throw InputError("sample.generate.deposit: the saved bed's walls do not fit the box");
+        s.walls[k].point = w.point;
+        s.walls[k].area = w.area;
+        s.wall_point_at_build[k] = w.point;
+      }
+      prep.restore_state(s);
     }
     de::DepositionSettings ds;
     ds.layer_thickness = d.layer_thickness;

@@ -224,18 +224,27 @@ void Scene::build_de(const de::ParticleSet* restored, const PreparationHooks& ho
     }
     for (std::size_t k = first; k < parts.size(); ++k) {
       DepositHooks dh;
+      const std::string key = parts[k].method == PackingMethod::kDeposit && (hooks.find_bed || hooks.store_bed)
+                                  ? deposit_bed_key(parts[k], *c.materials.particle, c.run)
+                                  : std::string();
+      std::optional<DepositProgress> stored;
       if (hooks.resume != nullptr && k == first) dh.resume = &hooks.resume->deposit;
-      if (hooks.checkpoint || hooks.layer_settled)
+      else if (!key.empty() && hooks.find_bed && (stored = hooks.find_bed(key, parts[k].deposit.layers))) dh.resume = &*stored;
+      if (hooks.checkpoint || hooks.layer_settled || (!key.empty() && hooks.store_bed))
         dh.after_layer = [&](const DepositProgress& counters, const de::Solver& prep) {
           if (hooks.layer_settled)
             hooks.layer_settled(static_cast<int>(k), static_cast<int>(parts.size()), parts[k].deposit.layers, counters);
-          if (!hooks.checkpoint || (hooks.checkpoint_due && !hooks.checkpoint_due())) return;
+          const bool store = !key.empty() && hooks.store_bed;
+          const bool checkpoint = hooks.checkpoint && (!hooks.checkpoint_due || hooks.checkpoint_due());
+          if (!store && !checkpoint) return;
           PreparationProgress p;
+          p.deposit = counters;
+          p.deposit.solver = prep.save_state();
+          if (store) hooks.store_bed(key, p.deposit);
+          if (!checkpoint) return;
           p.part = static_cast<int>(k);
           p.parts_done = reports;
           p.spheres_done = de_->particles();
-          p.deposit = counters;
-          p.deposit.solver = prep.save_state();
           hooks.checkpoint(p);
         };
       reports.push_back(prepare_dense_sample(parts[k], *c.materials.particle, c.run, particle, de_->materials(),

@@ -60,6 +60,12 @@ enum class CheckpointKind { kRun, kPreparation };
 /// Throws InputError if `path` is missing or not a fedem checkpoint.
 CheckpointKind checkpoint_kind(const std::string& path);
 
+/// A settled deposit bed with its key (scene::deposit_bed_key), the entries of a DepositCache
+/// (fedem/io/deposit_cache.hpp). Written through a temporary file and a rename.
+void write_deposit_bed(const std::string& path, const std::string& key, const scene::DepositProgress& bed);
+/// Throws InputError if the file is missing or malformed, or holds the bed of another key.
+scene::DepositProgress read_deposit_bed(const std::string& path, const std::string& key);
+
 /// Written through a temporary file and a rename, as write_checkpoint.
 void write_preparation_checkpoint(const std::string& path, const PreparationCheckpoint& c);
 /// Throws InputError if the file is missing or malformed, or belongs to another case.

@@ -49,6 +49,14 @@ struct DepositProgress {
   de::SolverState solver;   ///< the preparation solver after the last of them
 };
 
+/// What determines a deposit's bed after each of its layers, as text: the generation (its plan,
+/// floor, sizes, seed and raining settings, not its layer count, level or cloud cap, which do not
+/// change the layers rained so far), the particle material, the run's stepping settings and the
+/// fedem version. Two slabs with the same key rain the same first layers, bit for bit: a split
+/// deposit's lower slab (coupling.sample_placement split) and the undivided deposit of the same
+/// sand (the footing cases N = 0, 1, 2). Empty for a slab that starts on a grid (first_layer > 0).
+std::string deposit_bed_key(const SampleGeneration& g, const de::Material& particle, const RunSettings& run);
+
 /// Optional hooks of a deposit preparation. `resume` continues an earlier preparation of the same
 /// generation from its progress; `after_layer` is called after every settled layer with the
 /// counters (`solver` left empty) and the preparation solver, whose save_state() completes

@@ -45,6 +45,12 @@ struct PreparationHooks {
   std::function<void(int part, int parts, int layers, const DepositProgress& counters)> layer_settled;
   std::function<bool()> checkpoint_due;
   std::function<void(const PreparationProgress&)> checkpoint;
+  /// A store of settled beds shared between runs (fedem-run --deposit-cache). A slab with a key
+  /// (deposit_bed_key: the undivided deposit, a split deposit's lowest slab) starts from
+  /// `find_bed`'s bed, the deepest stored one with at most its own layers, if there is one, and
+  /// hands `store_bed` its bed after every settled layer.
+  std::function<std::optional<DepositProgress>(const std::string& key, int max_layers)> find_bed;
+  std::function<void(const std::string& key, const DepositProgress& bed)> store_bed;
 };
 
 class Scene {

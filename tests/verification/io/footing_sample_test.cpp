@@ -6,6 +6,9 @@
 //  - A split deposit stopped by a checkpoint after any of its layers (in the slab under the grid,
 //    at the slab's end, in the slab above) and resumed from the checkpoint file is the
 //    uninterrupted deposit, bit for bit (fedem-run --checkpoint-every, Ctrl-C while raining).
+//  - With a store of settled beds (fedem-run --deposit-cache), the undivided deposit's bed after
+//    2 layers is the split deposit's lower slab: the split sample started from it is the one that
+//    rains its own, bit for bit; the slab above the grid is neither stored nor looked up.
 //  - A footing placed on the surface touches the nearest sphere under it and overlaps none
 //    (checked with the wall's own nearest-point geometry); its base has its own friction.
 #include <gtest/gtest.h>
@@ -14,8 +17,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "fedem/core/error.hpp"
 #include "fedem/io/case_loader.hpp"
@@ -153,6 +158,46 @@ TEST(FootingSample, SplitDepositResumedFromACheckpointAfterAnyLayerIsTheUninterr
   const auto other = fedem::io::load_case_text(kMaterials + sample(3) + kGrid + "run: {local_damping: 0.3}\n", "other.yaml");
   EXPECT_THROW(fedem::io::read_preparation_checkpoint(file, other), fedem::InputError);
   std::filesystem::remove(file);
+}
+
+TEST(FootingSample, SplitDepositStartsFromTheUndividedDepositsStoredBed) {
+  const auto c = fedem::io::load_case_text(kMaterials + sample(3) + kGrid, "split.yaml");
+  const fedem::scene::Scene own(c);
+  // The undivided deposit of 3 layers, without a grid, stores its bed after every layer.
+  std::map<std::pair<std::string, int>, fedem::scene::DepositProgress> store;
+  fedem::scene::PreparationHooks storing;
+  storing.store_bed = [&](const std::string& key, const fedem::scene::DepositProgress& bed) {
+    store[{key, bed.layers_done}] = bed;
+  };
+  const auto alone = fedem::io::load_case_text(kMaterials.substr(0, kMaterials.find("  interface")) + sample(3), "alone.yaml");
+  { const fedem::scene::Scene s(alone, storing); }
+  ASSERT_EQ(store.size(), 3u);
+  // The split case: its lower slab (2 layers) finds the 2-layer bed; the slab above has no key.
+  std::vector<int> asked;
+  fedem::scene::PreparationHooks finding;
+  finding.find_bed = [&](const std::string& key, int max_layers) -> std::optional<fedem::scene::DepositProgress> {
+    asked.push_back(max_layers);
+    const auto it = store.find({key, max_layers});
+    if (it == store.end()) return std::nullopt;
+    return it->second;
+  };
+  const fedem::scene::Scene reused(c, finding);
+  EXPECT_EQ(asked, std::vector<int>{2});
+  const auto &p = own.de().particles(), &q = reused.de().particles();
+  ASSERT_EQ(q.size(), p.size());
+  for (Index i = 0; i < p.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    ASSERT_EQ(q.position[k], p.position[k]) << "sphere " << i;
+    ASSERT_EQ(q.radius[k], p.radius[k]) << "sphere " << i;
+  }
+  EXPECT_EQ(reused.sample_preparation()->steps, own.sample_preparation()->steps);
+  EXPECT_EQ(reused.sample_preparation()->porosity, own.sample_preparation()->porosity);
+  // Another sand (seed) has another key: nothing to reuse.
+  const auto other = fedem::io::load_case_text(kMaterials + sample(3) + kGrid + "run: {local_damping: 0.3}\n", "other.yaml");
+  asked.clear();
+  const fedem::scene::Scene fresh(other, finding);
+  EXPECT_EQ(asked, std::vector<int>{2});
+  EXPECT_NE(fresh.de().particles().position, p.position);
 }
 
 TEST(FootingSample, FootingPlacedOnTheSurfaceTouchesTheNearestSphereAndHasItsOwnFriction) {

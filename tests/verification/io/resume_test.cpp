@@ -309,6 +309,48 @@ TEST(Resume, DepositInterruptedAfterItsLastLayerReportsThatLayer) {
   EXPECT_EQ(sample_line(resumed), sample_line(full.output));
 }
 
+TEST(DepositCache, ASecondDepositOfTheSameSandStartsFromTheStoredBed) {
+  // The three-layer case stores its bed after each layer. The same sand with two layers (a
+  // lower cloud cap too, which does not change the layers) then takes the 2-layer bed, and writes
+  // what it writes without the cache. A bed stored under another key's file name is refused.
+  ScratchDir dir;
+  std::string two = three_layer_deposit_case();
+  two.replace(two.find("layers: 3"), 9, "layers: 2");
+  two.replace(two.find("0.05, 0.05, 0.3]"), 16, "0.05, 0.05, 0.25]");
+  write_file(dir.file("three.yaml"), three_layer_deposit_case());
+  write_file(dir.file("two.yaml"), two);
+  ASSERT_EQ(run_fedem(dir.path().string(), "two.yaml -o plain.h5 -q").status, 0);
+  ASSERT_EQ(run_fedem(dir.path().string(), "three.yaml -o three.h5 -q --deposit-cache beds").status, 0);
+  std::size_t beds = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("beds"))) beds += e.path().extension() == ".h5";
+  EXPECT_EQ(beds, 3u);
+  const auto cached = run_fedem(dir.path().string(), "two.yaml -o cached.h5 --deposit-cache beds");
+  ASSERT_EQ(cached.status, 0) << cached.output;
+  EXPECT_NE(cached.output.find("2 of 2 layers from the deposit cache"), std::string::npos) << cached.output;
+  for (const char* group : {"/series", "/stages", "/snapshots"}) {
+    const auto a = datasets(dir.file("plain.h5"), group), b = datasets(dir.file("cached.h5"), group);
+    ASSERT_FALSE(a.empty()) << group;
+    ASSERT_EQ(a.size(), b.size()) << group;
+    for (const auto& [name, bytes] : a) EXPECT_TRUE(b.count(name) && bytes == b.at(name)) << name << " differs";
+  }
+  // Spoil the cache: the 2-layer bed's file now holds the 3-layer case's bed of another key.
+  std::string other = three_layer_deposit_case();
+  other.replace(other.find("run: {threads: 1}"), 17, "run: {threads: 1, local_damping: 0.25}");
+  write_file(dir.file("other.yaml"), other);
+  ASSERT_EQ(run_fedem(dir.path().string(), "other.yaml -o other.h5 -q --deposit-cache others").status, 0);
+  std::filesystem::path two_bed, other_bed;
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("beds")))
+    if (e.path().string().ends_with("-2.h5")) two_bed = e.path();
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("others")))
+    if (e.path().string().ends_with("-2.h5")) other_bed = e.path();
+  ASSERT_FALSE(two_bed.empty());
+  ASSERT_FALSE(other_bed.empty());
+  std::filesystem::copy_file(other_bed, two_bed, std::filesystem::copy_options::overwrite_existing);
+  const auto refused = run_fedem(dir.path().string(), "two.yaml -o refused.h5 -q --deposit-cache beds");
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("the bed of another deposit"), std::string::npos) << refused.output;
+}
+
 TEST(Resume, PeriodicCheckpointsLeaveTheRunUnchanged) {
   // --checkpoint-every with a period shorter than a step: a checkpoint after every layer, one
   // before the first stage, and one at every convergence check; the run goes on each time and
