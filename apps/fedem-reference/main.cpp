@@ -64,8 +64,9 @@ void write_header(std::ostream& o, const fedem::io::OutputFile& f, const fedem::
   o << "# commit: " << (vm.count("commit") ? vm["commit"].as<std::string>() : std::string("unknown")) << "\n"
     << "# fedem: " << f.attribute("fedem_version") << " (" << f.attribute("build_type") << ", " << f.attribute("compiler")
     << ")\n";
+  const long processes = f.has_summary_attribute("processes") ? static_cast<long>(f.summary("processes")) : 1;
   o << "# run time: wall " << short_number(f.summary("wall_seconds")) << " s, CPU " << short_number(f.summary("cpu_seconds"))
-    << " s, " << static_cast<long>(f.summary("fe_steps")) << " FE steps, " << static_cast<long>(f.summary("de_steps"))
+    << " s" << (processes > 1 ? " (summed over " + std::to_string(processes) + " processes: the run was resumed)" : "") << ", " << static_cast<long>(f.summary("fe_steps")) << " FE steps, " << static_cast<long>(f.summary("de_steps"))
     << " DE steps, " << static_cast<long>(f.summary("stages")) << " stages"
     << (f.summary("converged") != 0.0 ? " (all converged)" : " (NOT all converged)") << "\n";
   o << "# points: " << points << (stage_ends ? " stage ends" : " records") << " of " << records << " records\n"

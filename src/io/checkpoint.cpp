@@ -1,5 +1,7 @@
 #include "fedem/io/checkpoint.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 
@@ -640,7 +642,8 @@ scene::DepositProgress get_deposit(hid_t f) {
 }  // namespace
 
 void write_deposit_bed(const std::string& path, const std::string& key, const scene::DepositProgress& bed) {
-  const std::string tmp = path + ".partial";
+  // Runs sharing a cache may store the same bed at once: each writes its own temporary file.
+  const std::string tmp = path + ".partial." + std::to_string(::getpid());
   {
     H5Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     if (!f.valid()) throw Error("cannot create the deposit bed " + tmp);
