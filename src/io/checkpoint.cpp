@@ -639,6 +639,22 @@ scene::DepositProgress get_deposit(hid_t f) {
   return p;
 }
 
+/// Open the state file `path` (a `what`: checkpoint, deposit bed) and run `read` on it; an HDF5
+/// failure inside becomes an InputError that names the file.
+template <class Read>
+auto read_state_file(const std::string& path, const std::string& what, const std::string& missing, Read&& read) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": " + missing);
+  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) throw InputError(path + ": cannot open the " + what);
+  try {
+    return read(f.get());
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(path + ": malformed " + what + " (" + e.what() + ")");
+  }
+}
+
 }  // namespace
 
 void write_deposit_bed(const std::string& path, const std::string& key, const scene::DepositProgress& bed) {
@@ -655,18 +671,11 @@ void write_deposit_bed(const std::string& path, const std::string& key, const sc
 }
 
 scene::DepositProgress read_deposit_bed(const std::string& path, const std::string& key) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such deposit bed");
-  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!f.valid()) throw InputError(path + ": cannot open the deposit bed");
-  try {
-    if (detail::read_string_attribute(f.get(), "format") != kBedFormat) throw InputError(path + ": not a fedem deposit bed");
-    if (detail::read_string_attribute(f.get(), "key") != key) throw InputError(path + ": the bed of another deposit");
-    return get_deposit(f.get());
-  } catch (const InputError&) {
-    throw;
-  } catch (const Error& e) {
-    throw InputError(path + ": malformed deposit bed (" + e.what() + ")");
-  }
+  return read_state_file(path, "deposit bed", "no such deposit bed", [&](hid_t f) {
+    if (detail::read_string_attribute(f, "format") != kBedFormat) throw InputError(path + ": not a fedem deposit bed");
+    if (detail::read_string_attribute(f, "key") != key) throw InputError(path + ": the bed of another deposit");
+    return get_deposit(f);
+  });
 }
 
 CheckpointKind checkpoint_kind(const std::string& path) {
@@ -707,64 +716,50 @@ void write_preparation_checkpoint(const std::string& path, const PreparationChec
 
 PreparationCheckpoint read_preparation_checkpoint(const std::string& path, const scene::CaseDescription& description) {
   if (checkpoint_kind(path) != CheckpointKind::kPreparation) throw InputError(path + ": not a preparation checkpoint");
-  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!f.valid()) throw InputError(path + ": cannot open the checkpoint");
-  PreparationCheckpoint c;
-  try {
-    c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
+  return read_state_file(path, "checkpoint", "no checkpoint to resume from", [&](hid_t f) {
+    PreparationCheckpoint c;
+    c.case_effective = detail::read_string_attribute(f, "case_effective");
     if (c.case_effective != description.effective)
       throw InputError(description.source + ": the case differs from the one the checkpoint was written for");
-    get_run_time(f.get(), c);
+    get_run_time(f, c);
     scene::PreparationProgress& p = c.progress;
-    p.part = static_cast<int>(detail::read_long_attribute(f.get(), "part"));
-    const long done = detail::read_long_attribute(f.get(), "parts_done");
+    p.part = static_cast<int>(detail::read_long_attribute(f, "part"));
+    const long done = detail::read_long_attribute(f, "parts_done");
     for (long k = 0; k < done; ++k) {
-      H5Handle g = detail::open_group(f.get(), "part_report_" + std::to_string(k));
+      H5Handle g = detail::open_group(f, "part_report_" + std::to_string(k));
       p.parts_done.push_back(get_report(g.get()));
     }
-    p.spheres_done = get_particles(f.get(), "spheres_done");
-    p.deposit = get_deposit(f.get());
-  } catch (const InputError&) {
-    throw;
-  } catch (const Error& e) {
-    throw InputError(path + ": malformed checkpoint (" + e.what() + ")");
-  }
-  return c;
+    p.spheres_done = get_particles(f, "spheres_done");
+    p.deposit = get_deposit(f);
+    return c;
+  });
 }
 
 Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription& description) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no checkpoint to resume from");
-  H5Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!f.valid()) throw InputError(path + ": cannot open the checkpoint");
-  Checkpoint c;
-  try {
-    if (detail::read_string_attribute(f.get(), "format") != kRunFormat)
-      throw InputError(path + ": not a fedem checkpoint");
-    c.case_effective = detail::read_string_attribute(f.get(), "case_effective");
-    get_run_time(f.get(), c);
-    c.runner = get_runner(f.get());
-    c.protocol.footing_moving = detail::read_long_attribute(f.get(), "footing_moving") != 0;
-    c.protocol.footing_target = detail::read_double_attribute(f.get(), "footing_target");
-    const std::vector<Vec3> clamp = get_vec3s(f.get(), "clamp_direction");
+  return read_state_file(path, "checkpoint", "no checkpoint to resume from", [&](hid_t f) {
+    Checkpoint c;
+    if (detail::read_string_attribute(f, "format") != kRunFormat) throw InputError(path + ": not a fedem checkpoint");
+    c.case_effective = detail::read_string_attribute(f, "case_effective");
+    get_run_time(f, c);
+    c.runner = get_runner(f);
+    c.protocol.footing_moving = detail::read_long_attribute(f, "footing_moving") != 0;
+    c.protocol.footing_target = detail::read_double_attribute(f, "footing_target");
+    const std::vector<Vec3> clamp = get_vec3s(f, "clamp_direction");
     if (clamp.size() != 1) throw InputError(path + ": malformed checkpoint (clamp_direction)");
     c.protocol.clamp_direction = clamp[0];
-    c.protocol.triaxial.height = detail::read_double_attribute(f.get(), "triaxial_height");
-    c.protocol.triaxial.volume = detail::read_double_attribute(f.get(), "triaxial_volume");
-    c.protocol.shear_reference = detail::read_double_attribute(f.get(), "shear_reference");
-    if (H5Lexists(f.get(), "fe", H5P_DEFAULT) > 0) c.fe = get_fe(f.get());
-    if (H5Lexists(f.get(), "coupled", H5P_DEFAULT) > 0) c.coupled = get_coupled(f.get());
-    if (H5Lexists(f.get(), "de", H5P_DEFAULT) > 0) {
+    c.protocol.triaxial.height = detail::read_double_attribute(f, "triaxial_height");
+    c.protocol.triaxial.volume = detail::read_double_attribute(f, "triaxial_volume");
+    c.protocol.shear_reference = detail::read_double_attribute(f, "shear_reference");
+    if (H5Lexists(f, "fe", H5P_DEFAULT) > 0) c.fe = get_fe(f);
+    if (H5Lexists(f, "coupled", H5P_DEFAULT) > 0) c.coupled = get_coupled(f);
+    if (H5Lexists(f, "de", H5P_DEFAULT) > 0) {
       std::vector<std::string> names;
       for (const scene::WallSpec& w : description.walls) names.push_back(w.wall.name);
-      c.de = get_de(f.get(), names);
-      c.sample = get_sample_setup(f.get());
+      c.de = get_de(f, names);
+      c.sample = get_sample_setup(f);
     }
-  } catch (const InputError&) {
-    throw;
-  } catch (const Error& e) {
-    throw InputError(path + ": malformed checkpoint (" + e.what() + ")");
-  }
-  return c;
+    return c;
+  });
 }
 
 }  // namespace fedem::io

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <vector>
 
 #include "unit/cli/cli_support.hpp"
@@ -138,6 +139,41 @@ void expect_resume_identical(const std::string& case_text, long step, const std:
                                 resumed_output);
 }
 
+/// `layers` layers of the footing sand (Table 2, 10.2 mm spheres) rained into a 50 × 50 mm plan
+/// (clouds capped at `cap` m), settled for `settle` steps, then pressed by a servo lid (the box
+/// top at `lid` m) for `press` steps.
+std::string footing_sand_deposit_case(int layers, double cap, double lid, long settle, long press) {
+  std::ostringstream o;
+  o << "run: {threads: 1}\n"
+       "materials:\n"
+       "  particle: {young_modulus: 3.8e7, stiffness_ratio: 0.25, friction_angle: 34.216, rolling_stiffness: 0.01,\n"
+       "             rolling_limit: 0.1, density: 2650}\n"
+       "  wall: {young_modulus: 3.8e7}\n"
+       "sample:\n"
+       "  source: generate\n"
+       "  generate: {method: deposit, box_min: [0, 0, 0], box_max: [0.05, 0.05, "
+    << cap
+    << "], distribution: normal,\n"
+       "             mean_radius: 5.1e-3, radius_spread: 1.0e-3, seed: 2, deposit: {layers: "
+    << layers
+    << ", layer_thickness: 0.025}}\n"
+       "box: {min: [0, 0, 0], max: [0.05, 0.05, "
+    << lid
+    << "]}\n"
+       "stages:\n"
+       "  - {name: settle, limits: {max_steps: "
+    << settle
+    << "}, check_every: 500}\n"
+       "  - name: press\n"
+       "    walls: [{wall: z_max, control: servo, stress: 5000}]\n"
+       "    limits: {max_steps: "
+    << press
+    << "}\n"
+       "    check_every: 500\n"
+       "outputs: {every_steps: 250}\n";
+  return o.str();
+}
+
 TEST(Resume, DeCaseInterruptedInsideTheSecondStage) {
   // The settle stage converges after 2000-odd steps; 3333 is inside the servo stage, between
   // records, with contacts and shear history.
@@ -225,24 +261,7 @@ TEST(Resume, DepositedSampleIsRestoredNotDepositedAgain) {
   // run must say that its sample came from the checkpoint, and match the uninterrupted run
   // bitwise (snapshot displacements included: their reference is the set-up's positions,
   // which the checkpoint carries).
-  const std::string deposit_case =
-      "run: {threads: 1}\n"
-      "materials:\n"
-      "  particle: {young_modulus: 3.8e7, stiffness_ratio: 0.25, friction_angle: 34.216, rolling_stiffness: 0.01,\n"
-      "             rolling_limit: 0.1, density: 2650}\n"
-      "  wall: {young_modulus: 3.8e7}\n"
-      "sample:\n"
-      "  source: generate\n"
-      "  generate: {method: deposit, box_min: [0, 0, 0], box_max: [0.05, 0.05, 0.2], distribution: normal,\n"
-      "             mean_radius: 5.1e-3, radius_spread: 1.0e-3, seed: 2, deposit: {layers: 1, layer_thickness: 0.025}}\n"
-      "box: {min: [0, 0, 0], max: [0.05, 0.05, 0.06]}\n"
-      "stages:\n"
-      "  - {name: settle, limits: {max_steps: 2000}, check_every: 500}\n"
-      "  - name: press\n"
-      "    walls: [{wall: z_max, control: servo, stress: 5000}]\n"
-      "    limits: {max_steps: 3000}\n"
-      "    check_every: 500\n"
-      "outputs: {every_steps: 250}\n";
+  const std::string deposit_case = footing_sand_deposit_case(1, 0.2, 0.06, 2000, 3000);
   std::string resumed;
   expect_resume_identical(deposit_case, 2500, "", {}, {}, &resumed);
   EXPECT_NE(resumed.find("(restored from the checkpoint, not prepared again)"), std::string::npos) << resumed;
@@ -250,25 +269,7 @@ TEST(Resume, DepositedSampleIsRestoredNotDepositedAgain) {
 
 /// Three layers of the footing sand (10.2 mm spheres) rained into a 50 × 50 mm plan, then a
 /// servo lid: about 180 spheres.
-std::string three_layer_deposit_case() {
-  return "run: {threads: 1}\n"
-         "materials:\n"
-         "  particle: {young_modulus: 3.8e7, stiffness_ratio: 0.25, friction_angle: 34.216, rolling_stiffness: 0.01,\n"
-         "             rolling_limit: 0.1, density: 2650}\n"
-         "  wall: {young_modulus: 3.8e7}\n"
-         "sample:\n"
-         "  source: generate\n"
-         "  generate: {method: deposit, box_min: [0, 0, 0], box_max: [0.05, 0.05, 0.3], distribution: normal,\n"
-         "             mean_radius: 5.1e-3, radius_spread: 1.0e-3, seed: 2, deposit: {layers: 3, layer_thickness: 0.025}}\n"
-         "box: {min: [0, 0, 0], max: [0.05, 0.05, 0.11]}\n"
-         "stages:\n"
-         "  - {name: settle, limits: {max_steps: 1500}, check_every: 500}\n"
-         "  - name: press\n"
-         "    walls: [{wall: z_max, control: servo, stress: 5000}]\n"
-         "    limits: {max_steps: 2000}\n"
-         "    check_every: 500\n"
-         "outputs: {every_steps: 250}\n";
-}
+std::string three_layer_deposit_case() { return footing_sand_deposit_case(3, 0.3, 0.11, 1500, 2000); }
 
 /// The "sample: deposited, porosity …, N DE steps" line of a run's screen output.
 std::string sample_line(const std::string& output) {
@@ -314,9 +315,7 @@ TEST(DepositCache, ASecondDepositOfTheSameSandStartsFromTheStoredBed) {
   // lower cloud cap too, which does not change the layers) then takes the 2-layer bed, and writes
   // what it writes without the cache. A bed stored under another key's file name is refused.
   ScratchDir dir;
-  std::string two = three_layer_deposit_case();
-  two.replace(two.find("layers: 3"), 9, "layers: 2");
-  two.replace(two.find("0.05, 0.05, 0.3]"), 16, "0.05, 0.05, 0.25]");
+  const std::string two = footing_sand_deposit_case(2, 0.25, 0.11, 1500, 2000);
   write_file(dir.file("three.yaml"), three_layer_deposit_case());
   write_file(dir.file("two.yaml"), two);
   ASSERT_EQ(run_fedem(dir.path().string(), "two.yaml -o plain.h5 -q").status, 0);
