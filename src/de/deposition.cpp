@@ -110,7 +110,9 @@ DepositionReport deposit_layers(Solver& solver, const Box& box, const SizeDistri
     while (steps < s.max_steps_per_layer) {
       advance(s.check_interval);
       steps += s.check_interval;
-      if (solver.unbalanced_force_ratio() < s.equilibrium_tolerance) {
+      // The ratio is 0 while nothing touches (spheres still in the air, or bouncing): not settled.
+      const ContactStatistics& touching = solver.contact_statistics();
+      if (touching.pair_contacts + touching.wall_contacts > 0 && solver.unbalanced_force_ratio() < s.equilibrium_tolerance) {
         lr.settled = true;
         break;
       }

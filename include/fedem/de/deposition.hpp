@@ -7,7 +7,8 @@
 ///     solid fraction `cloud_solid_fraction` starting `release_gap` above the bed surface;
 ///  2. let them fall under the solver's gravity onto the bed and settle until the
 ///     unbalanced-force ratio is below `equilibrium_tolerance` (checked only after the free-fall
-///     time of the cloud's top, so particles still in the air cannot pass as settled);
+///     time of the cloud's top, and only while some sphere touches, so particles still in the
+///     air cannot pass as settled);
 ///  3. call the between-layers hook, e.g. to lay a geogrid at the new surface.
 #include <cstdint>
 #include <functional>

@@ -90,6 +90,31 @@ TEST(Deposition, LayersSettleAndTheFloorCarriesTheirWeight) {
   EXPECT_NEAR(seen[1].surface, height, sizes.max_diameter());
 }
 
+TEST(Deposition, ALayerIsNotSettledWhileNothingTouches) {
+  // One layer of the footing sand in a 50 × 50 mm plan (about 58 spheres), seed 2: at the first
+  // check after the cloud's free-fall time every sphere is in the air, rebounding, and the
+  // unbalanced-force ratio, which is 0 while nothing touches, would pass it as settled (it did,
+  // before the check asked for a touching contact). Settled, the bed touches, and the floor
+  // carries its weight within 1 % as in the test above.
+  SolverSettings settings;
+  settings.local_damping = 0.2;
+  Solver solver(settings);
+  const int sand = solver.materials().add(footing_sand());
+  const int wall = solver.materials().add(smooth_wall(footing_sand()));
+  const auto sizes = SizeDistribution::truncated_normal(10.2e-3, 2.0e-3, 6.2e-3, 14.2e-3);
+  DepositionSettings ds;
+  ds.seed = 2;
+  const DepositionReport r = deposit_layers(solver, Box(Vec3::Zero(), Vec3(0.05, 0.05, 0.3)), sizes, sand, wall, 1, ds);
+  ASSERT_TRUE(r.converged);
+  ASSERT_EQ(r.layers.size(), 1u);
+  EXPECT_GT(r.layers[0].unbalanced_force_ratio, 0.0);
+  EXPECT_GT(solver.contact_statistics().wall_contacts, 0);
+  const ParticleSet& p = solver.particles();
+  double weight = 0.0;
+  for (fedem::Index i = 0; i < p.size(); ++i) weight += p.mass[static_cast<std::size_t>(i)] * 9.81;
+  EXPECT_NEAR(-solver.walls()[4].force.z(), weight, 0.01 * weight);
+}
+
 TEST(Deposition, RejectsACloudAboveTheBox) {
   Scene s;
   const auto sizes = SizeDistribution::truncated_normal(10.2e-3, 2.0e-3, 6.2e-3, 14.2e-3);

@@ -350,6 +350,28 @@ TEST(DepositCache, ASecondDepositOfTheSameSandStartsFromTheStoredBed) {
   EXPECT_NE(refused.output.find("the bed of another deposit"), std::string::npos) << refused.output;
 }
 
+TEST(Resume, SigtermStopsTheRunWithACheckpointAsCtrlCDoes) {
+  // A batch system's SIGTERM, sent one second into a run of about five: wherever it lands (a
+  // deposited layer, a stage), the run exits 130 with its checkpoint, and the resume writes what
+  // the uninterrupted run writes.
+  ScratchDir dir;
+  write_file(dir.file("case.yaml"), footing_sand_deposit_case(3, 0.3, 0.11, 1500, 200000));
+  ASSERT_EQ(run_fedem(dir.path().string(), "case.yaml -o full.h5 -q").status, 0);
+  const std::string cmd = "cd '" + dir.path().string() + "' && ('" FEDEM_RUN_EXE
+                          "' case.yaml -o cut.h5 -q > cut.log 2>&1 & p=$!; sleep 1; kill -TERM $p; wait $p; echo $? > status)";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(fedem::test::read_file(dir.file("status")), "130\n") << fedem::test::read_file(dir.file("cut.log"));
+  ASSERT_TRUE(std::filesystem::exists(dir.file("cut.h5.checkpoint")));
+  const auto resumed = run_fedem(dir.path().string(), "case.yaml -o cut.h5 -q --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  for (const char* group : {"/series", "/stages", "/snapshots"}) {
+    const auto a = datasets(dir.file("full.h5"), group), b = datasets(dir.file("cut.h5"), group);
+    ASSERT_FALSE(a.empty()) << group;
+    ASSERT_EQ(a.size(), b.size()) << group;
+    for (const auto& [name, bytes] : a) EXPECT_TRUE(b.count(name) && bytes == b.at(name)) << name << " differs";
+  }
+}
+
 TEST(Resume, PeriodicCheckpointsLeaveTheRunUnchanged) {
   // --checkpoint-every with a period shorter than a step: a checkpoint after every layer, one
   // before the first stage, and one at every convergence check; the run goes on each time and
