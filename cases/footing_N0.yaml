@@ -62,20 +62,18 @@
 #                          CI runs were bitwise unchanged by the block.
 #   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
 #
-# Run time: not run end to end; estimated about 5 hours on one thread of this
-# 2-core machine (unloaded), from the CI variant's measured cost: cases/ci/footing_N0.yaml took
-# 20.7 s CPU for about 1.4e8 sphere-steps (153,027 preparation steps over a bed growing to 620
-# spheres, 138,429 loading steps of 588), 0.15 µs per sphere-step. This case: 80,300 spheres
-# (fedem-run --check), Δt about 9.7e-6 s (the CI step 1.45e-5 s scaled with the radius), so the
-# preparation (36 layers of about 38,000 steps each over a growing bed: 5.7e10 sphere-steps)
-# about 2.4 h and the 7.5 s of stages (773,000 steps: 6.2e10) about 2.6 h. A linear
-# extrapolation: not measured at this size (larger neighbour lists and caches may cost more);
-# 2 threads halve it at best. A check of the per-sphere cost at this size (session 10):
-# fedem-bench-de on a settled bed of 100,000 spheres of the pullout sand runs 0.11 µs per
-# sphere-step on one thread (8.9-9.3 M particle-steps/s, README), so the cost per sphere does
-# not grow at 80,000; the estimate's 0.15 µs carries the CI run's rebuilds and deposition.
-# Session 8: raining with tan 5° lengthens the deposition (the full direct shear: 417,281 steps
-# against 333,533 with the full friction, +25 %); the estimate above predates it.
+# Run time: not yet run end to end (session 12 started it; it resumes from its checkpoint).
+# Measured: the preparation, 36 layers in 1,084,611 DE steps over a bed growing to 80,086
+# spheres (3.66e10 sphere-steps; 77,877 kept after levelling, porosity 0.413), took 1.74 h wall
+# and 2.17 h CPU, with 8 layers on one thread and 28 on two while the machine also built and
+# tested. On this VM two threads gave no gain: 0.10-0.14 µs per sphere-step on one thread
+# (layers 1-8, the other core building at a lower priority), 0.10-0.20 µs on two under load. Estimated: the 7.5 s of stages at
+# Δt 8.2e-6 s (914,000 steps of 77,877 spheres, 7.1e10 sphere-steps) about 2.2 h on one thread,
+# so about 3.3 h in all on one thread of an idle machine.
+# Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
+# checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
+# N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the
+# layers they would rain (fedem-run --deposit-cache, docs/user_guide.md).
 run:
   local_damping: 0.2             # Table 2
 materials:

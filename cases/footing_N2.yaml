@@ -75,16 +75,16 @@
 #                          and 3-68 % (N = 2; 7.90 → 13.24 mm at 15 kPa with seed 6); n = 1 is
 #                          also the closer to the 20× resolution on N = 1 (docs/regression.md).
 #
-# Run time: not run end to end; estimated about 5.4 hours on one thread of this
-# 2-core machine (unloaded), from the CI variants' measured costs: the DE part as
-# cases/footing_N0.yaml (0.15 µs per sphere-step measured on cases/ci/footing_N0.yaml: about 5 h
-# for 80,300 spheres, 36 deposited layers and 773,000 loading steps at Δt ≈ 9.7e-6 s), and the
-# coupling's cost per element and DE step measured on the CI variants (cases/ci/footing_N2.yaml
-# 68.6 s CPU with 252 elements, cases/ci/footing_N1.yaml 49.9 s with 126, cases/ci/footing_N0.yaml
-# 20.7 s without: 1.3-1.6 µs), so 1134 elements add about 0.4 h. A linear extrapolation, not
-# measured at this size; 2 threads halve it at best.
-# Session 8: raining with tan 5° lengthens the deposition (the full direct shear: 417,281 steps
-# against 333,533 with the full friction, +25 %); the estimate above predates it.
+# Run time: not yet run end to end (session 12 started it; it resumes from its checkpoint).
+# Measured: with N = 0's 34-layer bed from the deposit cache, the preparation (one layer onto
+# each grid) took 45 s wall: 76,716 spheres, porosity 0.415. Estimated: the 7.5 s of stages at
+# Δt 7.9e-6 s about 2.3 h on one thread (as N = 0, 0.11 µs per sphere-step) plus the coupling of
+# 1134 elements (1.3-1.6 µs per element and DE step on the CI variants: about 0.4 h). Without
+# the cache add N = 0's preparation, about 1.1 h on one thread of an idle machine.
+# Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
+# checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
+# N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the
+# layers they would rain (fedem-run --deposit-cache, docs/user_guide.md).
 run:
   local_damping: 0.2             # Table 2
 materials:
