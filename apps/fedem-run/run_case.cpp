@@ -16,7 +16,6 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "fedem/build_info.hpp"
@@ -359,14 +358,12 @@ int run_case_main(int argc, char** argv) {
     const int n_threads = threads >= 0 ? threads : c.run.threads;
     if (n_threads > 0) set_thread_count(n_threads);
     // Run time over all the run's processes: what the checkpoint carries plus this process's.
-    double wall_before = 0.0, cpu_before = 0.0;
-    int processes = 1;
-    if (saved) std::tie(wall_before, cpu_before, processes) = std::make_tuple(saved->wall_seconds, saved->cpu_seconds, saved->processes + 1);
-    if (saved_preparation)
-      std::tie(wall_before, cpu_before, processes) =
-          std::make_tuple(saved_preparation->wall_seconds, saved_preparation->cpu_seconds, saved_preparation->processes + 1);
-    auto wall_so_far = [&] { return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
-    auto cpu_so_far = [&] { return cpu_before + static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC; };
+    const io::RunTime before = saved ? saved->run_time : saved_preparation ? saved_preparation->run_time : io::RunTime{0.0, 0.0, 0};
+    auto run_time = [&] {
+      return io::RunTime{before.wall_seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(),
+                         before.cpu_seconds + static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC,
+                         before.processes + 1};
+    };
 
     using Clock = std::chrono::steady_clock;
     const auto checkpoint_period = std::chrono::duration<double>(60.0 * checkpoint_minutes);
@@ -405,7 +402,7 @@ int run_case_main(int argc, char** argv) {
       hooks.store_bed = [&](const std::string& key, const scene::DepositProgress& bed) { cache->store(key, bed); };
     }
     hooks.checkpoint = [&](const scene::PreparationProgress& p) {
-      io::write_preparation_checkpoint(checkpoint, {c.effective, p, wall_so_far(), cpu_so_far(), processes});
+      io::write_preparation_checkpoint(checkpoint, {c.effective, p, run_time()});
       last_checkpoint = Clock::now();
       if (g_interrupted.load()) throw PreparationInterrupted{p.deposit.layers_done};
     };
@@ -442,9 +439,7 @@ int run_case_main(int argc, char** argv) {
     scene::StageRunner runner(scene, *writer, saved ? saved->runner : scene::RunnerState{});
     auto write_run_checkpoint = [&] {
       io::Checkpoint saving = io::make_checkpoint(scene, runner.state());
-      saving.wall_seconds = wall_so_far();
-      saving.cpu_seconds = cpu_so_far();
-      saving.processes = processes;
+      saving.run_time = run_time();
       io::write_checkpoint(checkpoint, saving);
       writer->flush();
       last_checkpoint = Clock::now();
@@ -475,9 +470,10 @@ int run_case_main(int argc, char** argv) {
     }
 
     io::RunSummary s;
-    s.wall_seconds = wall_so_far();
-    s.cpu_seconds = cpu_so_far();
-    s.processes = processes;
+    const io::RunTime total = run_time();
+    s.wall_seconds = total.wall_seconds;
+    s.cpu_seconds = total.cpu_seconds;
+    s.processes = total.processes;
     s.particles = scene.has_de() ? scene.de().particles().size() : 0;
     s.elements = scene.has_fe() ? scene.fe().mesh().element_count() : 0;
     s.de_steps = scene.has_de() ? scene.de().step_count() : 0;

@@ -89,19 +89,20 @@ de::ContactList get_contacts(hid_t parent, const std::string& name) {
   return c;
 }
 
-void put_run_time(hid_t f, double wall, double cpu, int processes) {
-  detail::write_attribute(f, "wall_seconds", wall);
-  detail::write_attribute(f, "cpu_seconds", cpu);
-  detail::write_attribute(f, "processes", static_cast<long>(processes));
+void put_run_time(hid_t f, const RunTime& t) {
+  detail::write_attribute(f, "wall_seconds", t.wall_seconds);
+  detail::write_attribute(f, "cpu_seconds", t.cpu_seconds);
+  detail::write_attribute(f, "processes", static_cast<long>(t.processes));
 }
 
 /// Absent in checkpoints written before the run time was kept: counted from zero.
-template <class C>
-void get_run_time(hid_t f, C& c) {
-  if (H5Aexists(f, "wall_seconds") <= 0) return;
-  c.wall_seconds = detail::read_double_attribute(f, "wall_seconds");
-  c.cpu_seconds = detail::read_double_attribute(f, "cpu_seconds");
-  c.processes = static_cast<int>(detail::read_long_attribute(f, "processes"));
+RunTime get_run_time(hid_t f) {
+  RunTime t;
+  if (H5Aexists(f, "wall_seconds") <= 0) return t;
+  t.wall_seconds = detail::read_double_attribute(f, "wall_seconds");
+  t.cpu_seconds = detail::read_double_attribute(f, "cpu_seconds");
+  t.processes = static_cast<int>(detail::read_long_attribute(f, "processes"));
+  return t;
 }
 
 void put_particles(hid_t parent, const std::string& name, const de::ParticleSet& ps) {
@@ -567,7 +568,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     if (!f.valid()) throw Error("cannot create checkpoint " + tmp);
     detail::write_attribute(f.get(), "format", std::string(kRunFormat));
     detail::write_attribute(f.get(), "case_effective", c.case_effective);
-    put_run_time(f.get(), c.wall_seconds, c.cpu_seconds, c.processes);
+    put_run_time(f.get(), c.run_time);
     put_runner(f.get(), c.runner);
     detail::write_attribute(f.get(), "footing_moving", static_cast<long>(c.protocol.footing_moving));
     detail::write_attribute(f.get(), "footing_target", c.protocol.footing_target);
@@ -701,7 +702,7 @@ void write_preparation_checkpoint(const std::string& path, const PreparationChec
     const scene::PreparationProgress& p = c.progress;
     detail::write_attribute(f.get(), "format", std::string(kPreparationFormat));
     detail::write_attribute(f.get(), "case_effective", c.case_effective);
-    put_run_time(f.get(), c.wall_seconds, c.cpu_seconds, c.processes);
+    put_run_time(f.get(), c.run_time);
     detail::write_attribute(f.get(), "part", static_cast<long>(p.part));
     detail::write_attribute(f.get(), "parts_done", static_cast<long>(p.parts_done.size()));
     for (std::size_t k = 0; k < p.parts_done.size(); ++k) {
@@ -721,7 +722,7 @@ PreparationCheckpoint read_preparation_checkpoint(const std::string& path, const
     c.case_effective = detail::read_string_attribute(f, "case_effective");
     if (c.case_effective != description.effective)
       throw InputError(description.source + ": the case differs from the one the checkpoint was written for");
-    get_run_time(f, c);
+    c.run_time = get_run_time(f);
     scene::PreparationProgress& p = c.progress;
     p.part = static_cast<int>(detail::read_long_attribute(f, "part"));
     const long done = detail::read_long_attribute(f, "parts_done");
@@ -740,7 +741,7 @@ Checkpoint read_checkpoint(const std::string& path, const scene::CaseDescription
     Checkpoint c;
     if (detail::read_string_attribute(f, "format") != kRunFormat) throw InputError(path + ": not a fedem checkpoint");
     c.case_effective = detail::read_string_attribute(f, "case_effective");
-    get_run_time(f, c);
+    c.run_time = get_run_time(f);
     c.runner = get_runner(f);
     c.protocol.footing_moving = detail::read_long_attribute(f, "footing_moving") != 0;
     c.protocol.footing_target = detail::read_double_attribute(f, "footing_target");

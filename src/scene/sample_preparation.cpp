@@ -38,6 +38,25 @@ de::SolverSettings preparation_settings(const RunSettings& run) {
   return s;
 }
 
+/// A bed of another generation with the same key (deposit_bed_key) has the walls of its own box:
+/// the same planes, but the far side walls' points and the walls' areas follow the box top. Give
+/// `s` those of `box` (for a resume of the same generation this changes nothing).
+void adopt_box_walls(de::SolverState& s, const de::Box& box, const de::SolverSettings& settings) {
+  de::Solver own(settings);
+  const int wall = own.materials().add(de::Material{});
+  de::add_box_walls(own, box, wall, /*with_top=*/false);
+  if (s.walls.size() != own.walls().size())
+    throw InputError("sample.generate.deposit: the saved bed's walls do not fit the box");
+  for (std::size_t k = 0; k < s.walls.size(); ++k) {
+    const de::Wall& w = own.walls()[k];
+    if (s.walls[k].normal != w.normal || s.walls[k].name != w.name)
+      throw InputError("sample.generate.deposit: the saved bed's walls do not fit the box");
+    s.walls[k].point = w.point;
+    s.walls[k].area = w.area;
+    s.wall_point_at_build[k] = w.point;
+  }
+}
+
 }  // namespace
 
 de::SizeDistribution diameter_distribution(const SampleGeneration& g) {
@@ -131,25 +150,8 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
       if (done.layers_done < 0 || done.layers_done > d.layers)
         throw InputError("sample.generate.deposit: the saved preparation has " + std::to_string(done.layers_done) +
                          " layers, the case " + std::to_string(d.layers));
-      prep.restore_state(hooks.resume->solver);
-      // A bed of another generation with the same key (deposit_bed_key) has the walls of its own
-      // box: the same planes, but the far side walls' points and the walls' areas follow the box
-      // top. Give them this box's (for a resume of this generation this changes nothing).
-      de::Solver own(preparation_settings(run));
-      own.materials().add(raining);
-      const int own_wall = own.materials().add(de::smooth_wall(particle));
-      de::add_box_walls(own, box_of(g), own_wall, /*with_top=*/false);
-      de::SolverState s = prep.save_state();
-      if (s.walls.size() != own.walls().size())
-        throw InputError("sample.generate.deposit: the saved bed's walls do not fit the box");
-      for (std::size_t k = 0; k < s.walls.size(); ++k) {
-        const de::Wall& w = own.walls()[k];
-        if (s.walls[k].normal != w.normal || s.walls[k].name != w.name)
-          throw InputError("sample.generate.deposit: the saved bed's walls do not fit the box");
-        s.walls[k].point = w.point;
-        s.walls[k].area = w.area;
-        s.wall_point_at_build[k] = w.point;
-      }
+      de::SolverState s = hooks.resume->solver;
+      adopt_box_walls(s, box_of(g), prep.settings());
       prep.restore_state(s);
     }
     de::DepositionSettings ds;

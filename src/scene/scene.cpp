@@ -114,6 +114,32 @@ void place_on_surface(de::Wall& w, const de::ParticleSet& p, const std::string& 
   w.point += t * w.normal;
 }
 
+/// The report of a sample prepared slab by slab: porosity weighted by the slabs' filled volumes,
+/// the largest surface and unbalanced-force ratio, the sums of steps and levelled spheres.
+SamplePreparationReport combined_report(const std::vector<SampleGeneration>& parts,
+                                        const std::vector<SamplePreparationReport>& reports) {
+  SamplePreparationReport total;
+  double volume = 0.0;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const SampleGeneration& g = parts[k];
+    const SamplePreparationReport& r = reports[k];
+    const double v = (g.box_max.x() - g.box_min.x()) * (g.box_max.y() - g.box_min.y()) * filled_height(g);
+    total.method = r.method;
+    total.porosity += v * r.porosity;
+    total.surface = std::max(total.surface, r.surface);
+    total.unbalanced_force_ratio = std::max(total.unbalanced_force_ratio, r.unbalanced_force_ratio);
+    total.steps += r.steps;
+    total.levelled += r.levelled;
+    if (!r.converged) {
+      total.converged = false;
+      total.message = r.message;
+    }
+    volume += v;
+  }
+  total.porosity /= volume;
+  return total;
+}
+
 }  // namespace
 
 Scene::Scene(const CaseDescription& c) : c_(&c) { build(nullptr, nullptr, {}); }
@@ -250,30 +276,7 @@ void Scene::build_de(const de::ParticleSet* restored, const PreparationHooks& ho
       reports.push_back(prepare_dense_sample(parts[k], *c.materials.particle, c.run, particle, de_->materials(),
                                              de_->particles(), dh));
     }
-    if (parts.size() == 1) {
-      preparation_ = reports.front();
-    } else {
-      SamplePreparationReport total;
-      double volume = 0.0;
-      for (std::size_t k = 0; k < parts.size(); ++k) {
-        const SampleGeneration& g = parts[k];
-        const SamplePreparationReport& r = reports[k];
-        const double v = (g.box_max.x() - g.box_min.x()) * (g.box_max.y() - g.box_min.y()) * filled_height(g);
-        total.method = r.method;
-        total.porosity += v * r.porosity;
-        total.surface = std::max(total.surface, r.surface);
-        total.unbalanced_force_ratio = std::max(total.unbalanced_force_ratio, r.unbalanced_force_ratio);
-        total.steps += r.steps;
-        total.levelled += r.levelled;
-        if (!r.converged) {
-          total.converged = false;
-          total.message = r.message;
-        }
-        volume += v;
-      }
-      total.porosity /= volume;
-      preparation_ = total;
-    }
+    preparation_ = parts.size() == 1 ? reports.front() : combined_report(parts, reports);
   } else if (sample.source == SampleSource::kGenerate) {
     generate_lattice_sample(*sample.generate, particle, de_->materials(), de_->particles());
   } else {

@@ -16,6 +16,13 @@
 
 namespace fedem::io {
 
+/// Run time up to a checkpoint, over all the run's processes (a resumed run adds its own).
+struct RunTime {
+  double wall_seconds = 0.0;  ///< [s]
+  double cpu_seconds = 0.0;   ///< [s]
+  int processes = 1;
+};
+
 struct Checkpoint {
   std::string case_effective;  ///< the validated case with defaults (must match on resume)
   scene::RunnerState runner;
@@ -26,9 +33,7 @@ struct Checkpoint {
   /// What the set-up made of the sample (scenes with a sample; absent in a checkpoint written
   /// before fedem-run kept it: restore_checkpoint accepts it, resume_scene does not).
   std::optional<scene::SampleSetup> sample;
-  double wall_seconds = 0.0;  ///< run time up to the checkpoint, over all its processes [s]
-  double cpu_seconds = 0.0;   ///< [s]
-  int processes = 1;          ///< processes up to the checkpoint
+  RunTime run_time;
 };
 
 /// Checkpoint file of an output file.
@@ -50,9 +55,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c);
 struct PreparationCheckpoint {
   std::string case_effective;  ///< the validated case with defaults (must match on resume)
   scene::PreparationProgress progress;
-  double wall_seconds = 0.0;  ///< run time up to the checkpoint, over all its processes [s]
-  double cpu_seconds = 0.0;   ///< [s]
-  int processes = 1;          ///< processes up to the checkpoint
+  RunTime run_time;
 };
 
 /// What a checkpoint file holds: a run between two steps, or a preparation between two layers.

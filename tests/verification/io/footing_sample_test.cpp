@@ -129,7 +129,7 @@ TEST(FootingSample, SplitDepositResumedFromACheckpointAfterAnyLayerIsTheUninterr
     fedem::scene::PreparationHooks stop;
     stop.checkpoint_due = [&] { return ++layers == cut; };
     stop.checkpoint = [&](const fedem::scene::PreparationProgress& progress) {
-      fedem::io::write_preparation_checkpoint(file, {c.effective, progress});
+      fedem::io::write_preparation_checkpoint(file, {c.effective, progress, {}});
       throw Stop{};
     };
     EXPECT_THROW(fedem::scene::Scene(c, stop), Stop);
