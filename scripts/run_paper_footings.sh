@@ -9,6 +9,10 @@
 #    stores its bed after each; N = 2 starts once the 34-layer bed is there and N = 1 once the
 #    35-layer bed is (the layers under their grids), instead of raining them again.
 #
+#  - Once all three have finished, the paper's footing statements (§4.2, Figs. 11-13:
+#    tests/regression/paper_statements_test.cpp, the tests CI runs on the cases/ci outputs) are
+#    checked on these outputs: FOLDER/statements.txt (a failure prints the figures).
+#
 # Usage: bash scripts/run_paper_footings.sh [FOLDER]   (after scripts/build.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,4 +51,19 @@ for pair in "footing_N2 34" "footing_N1 35"; do
   else (wait_for_bed "$2" && run_case "$1") & fi
 done
 wait
-echo "done: $folder (logs *.log, summaries *.json)"
+
+# The statements, once the three outputs are final (no checkpoint beside any): the test binary
+# reads DIR/<case>/out.h5.
+for name in footing_N0 footing_N1 footing_N2; do
+  if [[ ! -f "$folder/$name.h5" || -f "$folder/$name.h5.checkpoint" ]]; then
+    echo "$name has not finished: rerun this script"
+    exit 1
+  fi
+  mkdir -p "$folder/statements/$name"
+  ln -sf "../../$name.h5" "$folder/statements/$name/out.h5"
+done
+statements="${FEDEM_STATEMENTS:-./build/bin/test_regression_paper_statements}"
+FEDEM_REGRESSION_DIR="$folder/statements" "$statements" \
+  --gtest_filter='FootingStatements.*:FootingSettlementOrder.*:FootingGridOrder.*' > "$folder/statements.txt" 2>&1 || true
+grep -E '^\[  (PASSED|FAILED) ' "$folder/statements.txt" || true
+echo "done: $folder (logs *.log, summaries *.json, the paper's statements in statements.txt)"
