@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Stage-end footing settlements of footing_slice_width.sh's runs, side by side.
 
-Usage: slice_width_table.py DIR SEED... [--sets TEXT]   (DIR/seed<S>/<W>.h5 for W in W11, W6, W3, W2;
+Usage: slice_width_table.py DIR SEED... [--case CASE] [--sets TEXT]   (DIR/seed<S>/<W>.h5 for W in W11, W6, W3, W2;
 TEXT: the overrides common to all runs, printed in the caption)
 Prints a Markdown table: one row per width, the settlement [mm] at every loading stage end for
 each seed, then the mean over the seeds and the spread (max - min), and the mean's difference
@@ -22,10 +22,12 @@ WIDTHS = ["W11", "W6", "W3", "W2"]
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
-    args, sets = sys.argv[1:], ""
-    if "--sets" in args:
-        k = args.index("--sets")
-        sets, args = args[k + 1], args[:k] + args[k + 2:]
+    args, opts = sys.argv[1:], {"--sets": "", "--case": "cases/ci/footing_N0.yaml"}
+    for key in opts:
+        if key in args:
+            k = args.index(key)
+            opts[key], args = args[k + 1], args[:k] + args[k + 2:]
+    sets, case = opts["--sets"], os.path.relpath(opts["--case"])
     root, seeds = args[0], args[1:]
     table = {}  # width -> seed -> stage-end settlements [mm] of the loading stages
     spheres = {}  # width -> sphere counts of its runs
@@ -43,7 +45,7 @@ def main():
     stages = min(len(v) for runs in table.values() for v in runs.values())
     full_mean = np.mean([v[:stages] for v in table["W11"].values()], axis=0)
     head = ["pitches", "width [mm]", "spheres"] + [f"seed {s}" for s in seeds] + ["mean", "spread", "mean vs W11"]
-    print("Stage-end settlement [mm] at each loading stage (stage 1, 2, ...), cases/ci/footing_N0.yaml"
+    print(f"Stage-end settlement [mm] at each loading stage (stage 1, 2, ...), {case}"
           + (f" with {sets}" if sets else "") + "\n")
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))

@@ -631,9 +631,15 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     spec.n_substeps = cp["n_substeps"].as<int>();
     spec.fe_time_step_safety = cp["fe_time_step_safety"].as<double>();
     const std::string placement = cp["sample_placement"].as<std::string>();
-    spec.sample_placement = placement == "split"   ? scene::CouplingSpec::Placement::kSplit
-                            : placement == "clear" ? scene::CouplingSpec::Placement::kClear
-                                                   : scene::CouplingSpec::Placement::kKeep;
+    spec.sample_placement = placement == "split"          ? scene::CouplingSpec::Placement::kSplit
+                            : placement == "rain_through" ? scene::CouplingSpec::Placement::kRainThrough
+                            : placement == "clear"        ? scene::CouplingSpec::Placement::kClear
+                                                          : scene::CouplingSpec::Placement::kKeep;
+    if (spec.sample_placement == scene::CouplingSpec::Placement::kRainThrough &&
+        !(c.sample && c.sample->source == scene::SampleSource::kGenerate && c.sample->generate &&
+          c.sample->generate->method == scene::PackingMethod::kDeposit))
+      rep.fail(cp["sample_placement"], "coupling.sample_placement",
+               "rain_through rains the sand onto the grid: it needs sample.generate.method deposit");
     c.coupling = spec;
   } else if (c.sample && c.mesh) {
     rep.fail(root, "coupling", "a case with both a sample and an fe mesh is coupled: add a coupling section");

@@ -218,12 +218,14 @@ std::vector<KeySpec> build_schema() {
   s.push_back(integer("coupling.n_substeps", D, "0", 0, 1e6, "DE steps per FE step; 0 = the largest stable"));
   s.push_back(real("coupling.fe_time_step_safety", D, "0.9", "-", 0.0, 1.0, true, false,
                    "physical FE masses: n Δt_DE ≤ this × the FE step bound"));
-  s.push_back(choice("coupling.sample_placement", D, "split", "split|clear|keep",
+  s.push_back(choice("coupling.sample_placement", D, "split", "split|rain_through|clear|keep",
                      "how a generated sample makes room for the mesh. split: a pack or deposit sample is prepared "
                      "separately in the slabs of the box below, between and above the mesh layers' z ranges, each "
                      "against smooth walls at the layer faces, so that the sand lies flat on the grid as placed "
-                     "around it in the test (a lattice sample is cleared); clear: spheres reaching into an element "
-                     "are removed; keep: nothing is done"));
+                     "around it in the test (a lattice sample is cleared); rain_through (deposit only): as split, "
+                     "but each slab above a grid is rained onto the grid's elements and the sand below them (held "
+                     "fixed), so that it falls through the apertures and fills them, as the test's sand was rained "
+                     "onto the laid grid; clear: spheres reaching into an element are removed; keep: nothing is done"));
   s.push_back(section("footing", O, "a rigid footing: one of the walls (give it an extent), driven by stages[].footing"));
   s.push_back(text("footing.wall", R, "", "name of the wall that is the footing (its normal points into the soil)"));
   s.push_back(real("footing.friction_angle", O, "", "deg", 0.0, 90.0, false, true,

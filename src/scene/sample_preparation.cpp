@@ -57,6 +57,36 @@ void adopt_box_walls(de::SolverState& s, const de::Box& box, const de::SolverSet
   }
 }
 
+/// The preparation of a slab rained through a grid (RainThrough): the spheres of `bed`
+/// reaching into the `band` under the grid's lower face, held fixed; the box's smooth walls with
+/// the floor under the lowest of them (touching none); the grid's elements as smooth blocks (the
+/// face on top, the block below it).
+void hold_grid_and_bed(de::Solver& prep, const RainThrough& rain, const de::ParticleSet& bed, const de::Box& box,
+                       double band, int grain, int wall) {
+  double floor = rain.grid_bottom;
+  for (Index i = 0; i < bed.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (bed.position[k].z() + bed.radius[k] <= rain.grid_bottom - band) continue;
+    prep.particles().add(bed.position[k], bed.radius[k], grain, prep.materials());
+    prep.particles().flags.back() = de::kFixed;
+    floor = std::min(floor, bed.position[k].z() - bed.radius[k]);
+  }
+  de::add_box_walls(prep, de::Box(Vec3(box.min().x(), box.min().y(), floor), box.max()), wall, /*with_top=*/false);
+  for (std::size_t k = 0; k < rain.grid.size(); ++k) {
+    const de::Box& b = rain.grid[k];
+    de::Wall w;
+    w.name = "grid element " + std::to_string(k);
+    w.point = Vec3(b.center().x(), b.center().y(), b.max().z());
+    w.normal = Vec3::UnitZ();
+    w.axis = Vec3::UnitX();
+    w.half_u = 0.5 * b.sizes().x();
+    w.half_v = 0.5 * b.sizes().y();
+    w.thickness = b.sizes().z();
+    w.material = wall;
+    prep.add_wall(w);
+  }
+}
+
 }  // namespace
 
 de::SizeDistribution diameter_distribution(const SampleGeneration& g) {
@@ -107,7 +137,8 @@ std::string deposit_bed_key(const SampleGeneration& g, const de::Material& parti
 
 SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de::Material& particle, const RunSettings& run,
                                              int material_id, const de::MaterialTable& materials,
-                                             de::ParticleSet& particles, const DepositHooks& hooks) {
+                                             de::ParticleSet& particles, const DepositHooks& hooks,
+                                             const RainThrough* rain) {
   FEDEM_VERIFY(g.method == PackingMethod::kPack || g.method == PackingMethod::kDeposit,
                "prepare_dense_sample: method must be pack or deposit");
   const de::SizeDistribution sizes = diameter_distribution(g);
@@ -151,8 +182,12 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
         throw InputError("sample.generate.deposit: the saved preparation has " + std::to_string(done.layers_done) +
                          " layers, the case " + std::to_string(d.layers));
       de::SolverState s = hooks.resume->solver;
-      adopt_box_walls(s, box_of(g), prep.settings());
+      // A slab rained through a grid is not looked up in a bed cache: its saved state is its own
+      // (with the blocks and the held sand).
+      if (rain == nullptr) adopt_box_walls(s, box_of(g), prep.settings());
       prep.restore_state(s);
+    } else if (rain != nullptr) {
+      hold_grid_and_bed(prep, *rain, particles, box_of(g), 2.0 * sizes.max_diameter(), grain, wall);
     }
     de::DepositionSettings ds;
     ds.layer_thickness = d.layer_thickness;
@@ -195,6 +230,7 @@ SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de
   particles.reserve(particles.size() + ps.size());
   double top = g.box_min.z();
   for (Index i = 0; i < ps.size(); ++i) {
+    if (ps.flags[static_cast<std::size_t>(i)] & de::kFixed) continue;  // the held sand below: placed already
     const Vec3& x = ps.position[static_cast<std::size_t>(i)];
     const double r = ps.radius[static_cast<std::size_t>(i)];
     if (x.z() + r > level) {

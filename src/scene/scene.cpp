@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "fedem/core/error.hpp"
 #include "fedem/fe/section_force.hpp"
@@ -45,6 +46,28 @@ std::vector<std::pair<double, double>> mesh_layer_z_ranges(const CaseDescription
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+/// The grid a slab of a rain_through deposit is rained onto: the grid layer whose upper face is
+/// at the slab's floor z = `floor` [m], as its elements' bounding boxes and its lower face (where
+/// the sand under it was levelled). Empty for the lowest slab, rained onto the box floor.
+RainThrough rain_through_grid(const CaseDescription& c, double floor) {
+  const fe::Mesh& mesh = c.mesh->mesh;
+  for (const std::vector<Index>& elements : layer_elements(c)) {
+    RainThrough r;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (Index e : elements) {
+      de::Box b;
+      for (Index n : mesh.elements[static_cast<std::size_t>(e)]) b.extend(mesh.nodes[static_cast<std::size_t>(n)]);
+      lo = std::min(lo, b.min().z());
+      hi = std::max(hi, b.max().z());
+      r.grid.push_back(b);
+    }
+    if (hi != floor) continue;  // a slab starts exactly at a grid's upper face (split_around_layers)
+    r.grid_bottom = lo;
+    return r;
+  }
+  return {};
 }
 
 /// The sample cut into the slabs below, between and above the layers (slabs thinner than a
@@ -170,7 +193,8 @@ void Scene::build(const de::ParticleSet* restored, const SampleSetup* setup, con
   // saved them), then the coupled solver initialises the DE solver, builds the facets and
   // chooses both steps.
   const CouplingSpec::Placement placement = c.coupling ? c.coupling->sample_placement : CouplingSpec::Placement::kKeep;
-  const bool split_deposit = placement == CouplingSpec::Placement::kSplit && preparation_.has_value() &&
+  const bool split_deposit = (placement == CouplingSpec::Placement::kSplit ||
+                              placement == CouplingSpec::Placement::kRainThrough) && preparation_.has_value() &&
                              preparation_->method == PackingMethod::kDeposit;
   if (de_ && fe_ && placement != CouplingSpec::Placement::kKeep && !split_deposit && restored == nullptr)
     cleared_ = remove_spheres_overlapping(c.mesh->mesh, de_->materials(), de_->particles());
@@ -235,7 +259,9 @@ void Scene::build_de(const de::ParticleSet* restored, const PreparationHooks& ho
     // With split placement the sand is placed around the grid as in the test: each slab of the
     // box between the mesh layers' z ranges is prepared on its own, the layer faces acting as
     // smooth walls. Otherwise the whole box is one slab.
-    const bool split = c.coupling && c.coupling->sample_placement == CouplingSpec::Placement::kSplit;
+    const CouplingSpec::Placement placement = c.coupling ? c.coupling->sample_placement : CouplingSpec::Placement::kKeep;
+    const bool through = placement == CouplingSpec::Placement::kRainThrough;
+    const bool split = placement == CouplingSpec::Placement::kSplit || through;
     const std::vector<SampleGeneration> parts =
         split ? split_around_layers(*sample.generate, mesh_layer_z_ranges(c)) : std::vector<SampleGeneration>{*sample.generate};
     std::vector<SamplePreparationReport> reports;
@@ -273,8 +299,11 @@ void Scene::build_de(const de::ParticleSet* restored, const PreparationHooks& ho
           p.spheres_done = de_->particles();
           hooks.checkpoint(p);
         };
+      // rain_through: a slab that starts on a grid is rained onto it and the sand under it.
+      std::optional<RainThrough> rain;
+      if (through) rain = rain_through_grid(c, parts[k].box_min.z());
       reports.push_back(prepare_dense_sample(parts[k], *c.materials.particle, c.run, particle, de_->materials(),
-                                             de_->particles(), dh));
+                                             de_->particles(), dh, rain && !rain->grid.empty() ? &*rain : nullptr));
     }
     preparation_ = parts.size() == 1 ? reports.front() : combined_report(parts, reports);
   } else if (sample.source == SampleSource::kGenerate) {

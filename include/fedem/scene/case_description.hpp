@@ -150,7 +150,7 @@ struct MeshSpec {
 struct CouplingSpec {
   int n_substeps = 0;                ///< DE steps per FE step; 0 = the largest stable
   double fe_time_step_safety = 0.9;  ///< physical FE masses: n Δt_DE ≤ this × the FE bound
-  enum class Placement { kSplit, kClear, kKeep };
+  enum class Placement { kSplit, kRainThrough, kClear, kKeep };
   Placement sample_placement = Placement::kSplit;  ///< how a generated sample makes room for the mesh
 };
 

@@ -8,10 +8,12 @@
 /// history) inside its own walls.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "fedem/de/deposition.hpp"
 #include "fedem/de/material.hpp"
 #include "fedem/de/particles.hpp"
+#include "fedem/de/sample_metrics.hpp"
 #include "fedem/de/size_distribution.hpp"
 #include "fedem/de/solver_state.hpp"
 #include "fedem/scene/case_description.hpp"
@@ -66,11 +68,26 @@ struct DepositHooks {
   std::function<void(const DepositProgress& counters, const de::Solver& preparation)> after_layer;
 };
 
+/// The grid a deposit slab is rained onto with coupling.sample_placement rain_through, as the
+/// test's sand was rained onto the grid laid on the levelled sand (paper §4.1): the grid's
+/// elements as rigid blocks, and the sand already placed under it, held fixed. The falling sand
+/// meets the ribs and, through the apertures (74 % of the SS-0 grid's plan), the sand below.
+/// Raining onto a smooth plane at the grid's upper face instead (split) leaves a band of loose
+/// sand about one sphere diameter thick at every grid.
+struct RainThrough {
+  std::vector<de::Box> grid;  ///< the grid's elements (their bounding boxes) [m]
+  double grid_bottom = 0.0;   ///< z of the grid's lower face, where the sand under it was levelled [m]
+};
+
 /// Prepare the sample and append its spheres (material `material_id` of `materials`) to
 /// `particles`. `run` gives the damping and time-step settings; gravity is used by deposit.
-/// `hooks` apply to deposits only (a pack has no point between which to stop).
+/// `hooks` apply to deposits only (a pack has no point between which to stop). A deposit with
+/// `rain` is rained onto its grid: the spheres of `particles` within two largest diameters under
+/// the grid's lower face take part, fixed, and its elements are smooth blocks (the box floor lies
+/// under the held spheres).
 SamplePreparationReport prepare_dense_sample(const SampleGeneration& g, const de::Material& particle, const RunSettings& run,
                                              int material_id, const de::MaterialTable& materials,
-                                             de::ParticleSet& particles, const DepositHooks& hooks = {});
+                                             de::ParticleSet& particles, const DepositHooks& hooks = {},
+                                             const RainThrough* rain = nullptr);
 
 }  // namespace fedem::scene

@@ -9,6 +9,9 @@
 //  - With a store of settled beds (fedem-run --deposit-cache), the undivided deposit's bed after
 //    2 layers is the split deposit's lower slab: the split sample started from it is the one that
 //    rains its own, bit for bit; the slab above the grid is neither stored nor looked up.
+//  - rain_through placement: the slab above the grid is rained onto the grid's elements and the
+//    sand under them, and fills the apertures; resumed after any layer it is bit for bit the
+//    uninterrupted deposit, as split's.
 //  - A footing placed on the surface touches the nearest sphere under it and overlaps none
 //    (checked with the wall's own nearest-point geometry); its base has its own friction.
 #include <gtest/gtest.h>
@@ -64,13 +67,16 @@ stages:
   - {name: load, footing: {pressure: 1.0e3}, limits: {max_steps: 1}}
 )";
 }
-const std::string kGrid = R"(
+std::string grid(const std::string& placement) {
+  return R"(
 fe:
   mesh: geogrid
   geogrid: {length: 0.05, width: 0.05, longitudinal_count: 2, transverse_count: 2, elements_along: 2,
             longitudinal_width: 4.0e-3, transverse_width: 4.0e-3, origin: [0, 0, 0.024]}
-coupling: {n_substeps: 4, sample_placement: split}
-)";
+coupling: {n_substeps: 4, sample_placement: )" +
+         placement + "}\n";
+}
+const std::string kGrid = grid("split");
 constexpr double kGridLo = 0.024 - 0.38e-3, kGridHi = 0.024 + 0.38e-3;
 
 TEST(FootingSample, SplitDepositKeepsTheUndividedDepositUnderTheGridLevelledAtItsFace) {
@@ -115,8 +121,55 @@ TEST(FootingSample, SplitDepositKeepsTheUndividedDepositUnderTheGridLevelledAtIt
   EXPECT_EQ(kept, below);
 }
 
-TEST(FootingSample, SplitDepositResumedFromACheckpointAfterAnyLayerIsTheUninterruptedDeposit) {
-  const auto c = fedem::io::load_case_text(kMaterials + sample(3) + kGrid, "split.yaml");
+// rain_through: the slab above the grid is rained onto the grid's elements and the sand under
+// them instead of onto a smooth plane at the grid's upper face. The sand under the grid is the
+// split sample's, bit for bit (held fixed, not duplicated); spheres of the slab above reach down
+// through the apertures below the grid's upper face (with split none does: the test above), and
+// none reaches into an element by more than a contact overlap.
+TEST(FootingSample, RainThroughFillsTheGridsAperturesFromAbove) {
+  const auto split_case = fedem::io::load_case_text(kMaterials + sample(3) + kGrid, "split.yaml");
+  const auto through_case = fedem::io::load_case_text(kMaterials + sample(3) + grid("rain_through"), "through.yaml");
+  const fedem::scene::Scene split(split_case), through(through_case);
+  ASSERT_TRUE(through.sample_preparation().has_value());
+  EXPECT_TRUE(through.sample_preparation()->converged) << through.sample_preparation()->message;
+  EXPECT_EQ(through.cleared_spheres(), 0);
+  const auto &p = split.de().particles(), &q = through.de().particles();
+  Index below = 0, in_apertures = 0;
+  for (Index i = 0; i < p.size(); ++i)
+    if (p.position[static_cast<std::size_t>(i)].z() < 0.024) ++below;
+  // The elements' boxes (the generator's grid elements are axis-aligned boxes).
+  const fedem::fe::Mesh& mesh = through_case.mesh->mesh;
+  std::vector<Eigen::AlignedBox3d> elements;
+  for (const auto& e : mesh.elements) {
+    Eigen::AlignedBox3d b;
+    for (Index n : e) b.extend(mesh.nodes[static_cast<std::size_t>(n)]);
+    elements.push_back(b);
+  }
+  for (Index i = 0; i < q.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vec3& x = q.position[k];
+    const double r = q.radius[k];
+    if (i < below) {
+      ASSERT_EQ(x, p.position[k]) << "sphere " << i << " under the grid differs from the split sample's";
+      ASSERT_EQ(r, p.radius[k]);
+      continue;
+    }
+    // Held under the grid: the sand within two largest diameters (7.6 mm) of its lower face, with
+    // the preparation's floor under it; a sphere may fill a pocket of that band, not pass it.
+    EXPECT_GE(x.z() - r, kGridLo - 2 * 7.6e-3) << "sphere " << i << " of the slab above passed the sand under the grid";
+    EXPECT_LE(x.z() + r, 0.036) << "sphere " << i << " above the levelled top";
+    for (const auto& b : elements)
+      EXPECT_GE(std::sqrt(b.squaredExteriorDistance(x)), r - 0.02 * r) << "sphere " << i << " reaches into an element";
+    if (x.z() - r < kGridHi - 0.02 * r) ++in_apertures;
+  }
+  EXPECT_GT(q.size(), below) << "nothing was rained above the grid";
+  EXPECT_GT(in_apertures, 0) << "no sphere of the slab above reaches below the grid's upper face";
+}
+
+/// A split deposit (placement split or rain_through) stopped by a checkpoint after each of its
+/// layers and resumed from the checkpoint file: the uninterrupted deposit, bit for bit.
+void expect_resumed_deposit_is_the_uninterrupted_one(const std::string& placement) {
+  const auto c = fedem::io::load_case_text(kMaterials + sample(3) + grid(placement), placement + ".yaml");
   const fedem::scene::Scene whole(c);
   const auto& p = whole.de().particles();
   const std::string file =
@@ -158,6 +211,25 @@ TEST(FootingSample, SplitDepositResumedFromACheckpointAfterAnyLayerIsTheUninterr
   const auto other = fedem::io::load_case_text(kMaterials + sample(3) + kGrid + "run: {local_damping: 0.3}\n", "other.yaml");
   EXPECT_THROW(fedem::io::read_preparation_checkpoint(file, other), fedem::InputError);
   std::filesystem::remove(file);
+}
+
+// rain_through rains the sand: a packed sample with it is bad input, named by its key.
+TEST(FootingSample, RainThroughNeedsADepositedSample) {
+  std::string text = kMaterials + sample(3) + grid("rain_through");
+  text.replace(text.find("method: deposit"), 15, "method: pack");
+  try {
+    fedem::io::load_case_text(text, "packed.yaml");
+    ADD_FAILURE() << "a packed sample with rain_through was accepted";
+  } catch (const fedem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("coupling.sample_placement"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FootingSample, SplitDepositResumedFromACheckpointAfterAnyLayerIsTheUninterruptedDeposit) {
+  expect_resumed_deposit_is_the_uninterrupted_one("split");
+  // rain_through's slab above the grid also holds the sand under it and the grid's blocks in its
+  // preparation state.
+  expect_resumed_deposit_is_the_uninterrupted_one("rain_through");
 }
 
 TEST(FootingSample, SplitDepositStartsFromTheUndividedDepositsStoredBed) {
