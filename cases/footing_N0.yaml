@@ -62,14 +62,18 @@
 #                          CI runs were bitwise unchanged by the block.
 #   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
 #
-# Run time: not yet run end to end (session 12 started it; it resumes from its checkpoint).
-# Measured: the preparation, 36 layers in 1,084,611 DE steps over a bed growing to 80,086
-# spheres (3.66e10 sphere-steps; 77,877 kept after levelling, porosity 0.413), took 1.74 h wall
-# and 2.17 h CPU, with 8 layers on one thread and 28 on two while the machine also built and
-# tested. On this VM two threads gave no gain: 0.10-0.14 µs per sphere-step on one thread
-# (layers 1-8, the other core building at a lower priority), 0.10-0.20 µs on two under load. Estimated: the 7.5 s of stages at
-# Δt 8.2e-6 s (914,000 steps of 77,877 spheres, 7.1e10 sphere-steps) about 2.2 h on one thread,
-# so about 3.3 h in all on one thread of an idle machine.
+# Run time: not yet run end to end. Measured:
+#  - the preparation (session 12): 36 layers in 1,084,611 DE steps over a bed growing to 80,086
+#    spheres (3.66e10 sphere-steps; 77,877 kept after levelling, porosity 0.413), 1.74 h wall and
+#    2.17 h CPU, with 8 layers on one thread and 28 on two while the machine also built and
+#    tested (two threads gave no gain on this VM);
+#  - the stages (sessions 12-13, one thread, sharing two cores with other runs): 15 ms of CPU per
+#    DE step (0.19 µs per sphere-step, twice the early layers' rate), so the 7.2 s of loading at
+#    Δt 8.2e-6 s (878,000 steps) are about 3.7 h of CPU.
+# Measured result so far (binary 74c289b): 3.83 mm at 25 kPa, 6.86 mm at 50 kPa; at 75 kPa the
+# sand failed: the servo, at its speed cap, had reached 60.8 kPa at 20.4 mm, 0.29 s into the
+# increment. The run was stopped after that increment: the later increments would each plunge
+# about 30 mm at the speed cap.
 # Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
 # checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
 # N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the

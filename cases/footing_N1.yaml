@@ -22,9 +22,14 @@
 #
 # Sand: rained in 25 mm layers under gravity (§4.1, sample.generate.method deposit); the surface
 # is levelled at 0.9 m (spheres reaching above it removed, as screeded). With a grid
-# (coupling.sample_placement split) the layers below a grid are the same layers (same seeds) of
-# the undivided deposit, levelled at the grid's lower face where the grid is laid; the layers
-# above are rained onto the grid. The N = 0, 1, 2 cases use the same deposit parameters and seed,
+# (coupling.sample_placement rain_through) the layers below a grid are the same layers (same
+# seeds) of the undivided deposit, levelled at the grid's lower face where the grid is laid; the
+# layers above are rained onto the grid (its elements as rigid blocks) and the sand under it, so
+# that they fall through the apertures and fill them, as the test's sand was rained onto the laid
+# grid. Until session 13 they were rained onto a smooth plane at the grid's upper face (split):
+# that left a band of loose sand a sphere diameter thick at every grid (solid fraction 0.24 at
+# its middle against the bed's 0.59, measured on this case's split sample), and the grids made
+# the footing settle more (docs/regression.md, "the sand at the grids"). The N = 0, 1, 2 cases use the same deposit parameters and seed,
 # so they differ only by the grids (and the layers rained onto them).
 #
 # Parameters the paper does not give, chosen here:
@@ -75,12 +80,13 @@
 #                          and 3-68 % (N = 2; 7.90 → 13.24 mm at 15 kPa with seed 6); n = 1 is
 #                          also the closer to the 20× resolution on N = 1 (docs/regression.md).
 #
-# Run time: not yet run end to end (session 12 started it; it resumes from its checkpoint).
+# Run time: not yet run end to end (session 13 restarted it with rain_through; it resumes from
+# its checkpoint). Session 12's run with split placement reached 25 kPa and was stopped in
+# session 13 (docs/regression.md, "the sand at the grids").
 # Measured: with N = 0's 35-layer bed from the deposit cache, the preparation (the one layer
-# rained onto the grid) took 36 s wall: 77,283 spheres, porosity 0.414. Estimated: the 7.5 s of
-# stages at Δt 8.2e-6 s about 2.2 h on one thread (as N = 0, 0.11 µs per sphere-step) plus the
-# coupling of 567 elements (1.6 µs per element and DE step on the CI variants: about 0.2 h).
-# Without the cache add N = 0's preparation, about 1.1 h on one thread of an idle machine.
+# rained through the grid) took 1.3 min: porosity 0.4137 (split: 0.4142). The stages run at
+# about 15-17 ms of CPU per DE step on one thread (session 13, split placement), so the 7.2 s of
+# loading are about 4 h of CPU. Without the cache, add N = 0's preparation, about 2.2 h of CPU.
 # Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
 # checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
 # N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the
@@ -141,7 +147,7 @@ fe:
       - {offset: [0, 0, 0]}        # layer0: 0.33 B below the base
 coupling:
   n_substeps: 1                  # see "FE substeps" above
-  sample_placement: split
+  sample_placement: rain_through  # the layers above each grid rained through it (session 13; was split)
 stages:
   - name: settle                 # the transferred sand and the grids under gravity, footing clear
     duration: 0.3

@@ -18,11 +18,15 @@
 # overlap of 94.5 % of a radius: the zero-thickness footing, see below); the CI cases now load to
 # 30 kPa, two increments.
 #
-# Sand (coupling.sample_placement split): 6 layers of 25 mm rained under gravity; the 4 layers
-# below the lower grid are drawn exactly as the same layers of the undivided deposit (same seeds),
-# levelled at the grid's lower face (spheres above it removed, a surface screeded flat where the
-# grid is laid); the layer between the grids is rained onto the lower grid and levelled at the
-# upper grid's lower face; the top layer is rained onto the upper grid and levelled at 0.15 m.
+# Sand (coupling.sample_placement rain_through, since session 13): 6 layers of 25 mm rained
+# under gravity; the 4 layers below the lower grid are drawn exactly as the same layers of the
+# undivided deposit (same seeds), levelled at the grid's lower face (spheres above it removed, a
+# surface screeded flat where the grid is laid); the layer between the grids is rained onto the
+# lower grid and levelled at the upper grid's lower face; the top layer is rained onto the upper
+# grid and levelled at 0.15 m. Each is rained onto its grid's elements (rigid blocks) and the
+# sand under them, falling through the apertures. Until session 13 they were rained onto a
+# smooth plane at each grid's upper face (split), which left a band of loose sand a sphere
+# diameter thick at each grid (docs/regression.md, "the sand at the grids").
 #
 # Plane strain: the footing is a strip across the whole box width in the experiment (300 mm
 # footing in a 300 mm container with polished walls), so the smooth side walls y = 0 and y = W are
@@ -142,7 +146,7 @@ fe:
       - {offset: [0, 0, -0.025]}   # layer1 (lower): 0.66 B below the base
 coupling:
   n_substeps: 1                  # as the full case (reasons there; session 7, was 10)
-  sample_placement: split
+  sample_placement: rain_through  # the layers above each grid rained through it (session 13; was split)
 stages:
   - name: settle                 # the transferred sand and the grid under gravity, footing clear
     duration: 0.3

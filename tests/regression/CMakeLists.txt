@@ -63,8 +63,9 @@ fedem_add_statement_test(FootingGridOrder coupling footing_N1 footing_N2)
 fedem_add_statement_test(TriaxialStatements de full_triaxial_pullout_sand)
 fedem_add_statement_test(DirectShearStatements de direct_shear_footing_sand)
 # Known miss (paper_statements_test.cpp says by how much): passes while the statement fails.
-set_tests_properties(regression_statements_FootingStatements regression_statements_FootingSettlementOrder
-                     regression_statements_FootingGridOrder PROPERTIES WILL_FAIL TRUE)
+# FootingStatements holds since session 13's rain_through placement, and is an ordinary test.
+set_tests_properties(regression_statements_FootingSettlementOrder regression_statements_FootingGridOrder
+                     PROPERTIES WILL_FAIL TRUE)
 
 # The checker itself must fail on a case it cannot pass: an exceeded tolerance, and a reference
 # that compares no point (which would otherwise pass on zero error).

@@ -130,13 +130,12 @@ std::vector<std::size_t> loading_stage_ends(const OutputFile& f) {
 }
 
 // §4.2, Figs. 12-13: with two grid layers under the footing, the upper one deflects and
-// stretches more than the lower, at every pressure. KNOWN MISS since session 8, registered
-// WILL_FAIL in CMakeLists.txt: with the sand rained with tan 5° (the direct shear calibration) the
-// CI sample's upper grid deflects more (12.62 / 14.29 mm against 6.73 / 7.29 mm at 15 / 30 kPa)
-// but is stretched less (0.22 / 0.41 MPa against 1.70 / 2.41): it sinks with the loose slab it
-// lies in rather than bending. Until then it held for seed 6 (session 7, sand rained with the full
-// friction), not for seed 7 (lower σ_xx larger: 1.00 / 2.95 MPa against 0.91 / 1.23). Not tuned
-// to pass; drop WILL_FAIL once it holds.
+// stretches more than the lower, at every pressure. Holds since session 13's rain_through
+// placement (the sand above each grid rained through it): upper 8.34 / 10.41 mm and 3.10 / 4.54
+// MPa against lower 5.23 / 6.79 mm and 1.68 / 2.94 MPa at 15 / 30 kPa. A known miss from session
+// 8 to 12 with the split placement (sand rained onto a smooth plane at each grid's face, a loose
+// band at each grid): the upper grid deflected more (12.62 / 14.29 mm against 6.73 / 7.29 mm) but
+// was stretched less (0.22 / 0.41 MPa against 1.70 / 2.41), sinking with the loose slab it lay in.
 TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
   const OutputFile f(run_output("footing_N2"));
   const std::vector<std::size_t> loads = loading_stage_ends(f);
@@ -170,13 +169,15 @@ void expect_same_loading(const FootingRuns& r) {
 }
 
 // §4.2, Fig. 11: "N = 2 settles less than N = 1, which settles less than N = 0, at the same
-// pressure". KNOWN MISS, registered WILL_FAIL in CMakeLists.txt: the CI runs (n = 1, seed 6, the
-// sand rained with tan 5° since session 8) settle 2.12 / 4.25 mm (N = 0), 3.52 / 4.92 (N = 1) and
-// 12.25 / 14.12 (N = 2) at 15 / 30 kPa: the order is reversed (session 7, rained with the full
-// friction: 4.19 / 12.53, 8.13 / 10.60, 13.24 / 14.83, only N = 1 < N = 0 at 30 kPa held;
-// cases/ci/footing_N*.yaml give the figures of other samples). The sand rained onto the grids of
-// the CI slice lies in slabs one to two sphere diameters thick, much looser than the undivided
-// deposit. Not tuned to pass; drop WILL_FAIL once it holds.
+// pressure". KNOWN MISS, registered WILL_FAIL in CMakeLists.txt. The CI runs (n = 1, seed 6,
+// 30× D50, rain_through since session 13) settle 2.12 / 4.25 mm (N = 0), 3.36 / 6.47 (N = 1) and
+// 9.04 / 11.15 (N = 2) at 15 / 30 kPa: the order is reversed. With split (sessions 8-12) it was
+// 3.52 / 4.92 and 12.25 / 14.12 for N = 1 and 2. Most of the reversal came from the split
+// placement's loose band at each grid; at the paper's 20× in the CI box, rain_through brings the
+// three-seed means at 30 kPa within 10 % of each other (N0 4.61, N1 4.73, N2 5.05 mm;
+// docs/regression.md, "the sand at the grids"). At 30× the 15 mm spheres fill the apertures
+// poorly, and the CI box's end walls hold N = 0's failure wedges in (session 9). Not tuned to
+// pass; drop WILL_FAIL once it holds.
 TEST(FootingSettlementOrder, MoreGridLayersSettleLess) {
   const FootingRuns r;
   ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
@@ -189,11 +190,13 @@ TEST(FootingSettlementOrder, MoreGridLayersSettleLess) {
 }
 
 // §4.2, Fig. 13: the grid of N = 1 deflects and stretches more than the (upper) grid of N = 2.
-// KNOWN MISS, registered WILL_FAIL: in the CI runs (session 8) the N = 2 upper grid deflects more
-// (12.62 / 14.29 mm against 4.71 / 6.36 mm at 15 / 30 kPa), though the N = 1 grid is now
-// stretched more (1.31 / 2.45 MPa against 0.22 / 0.41): half the statement holds. Session 7 (the
-// sand rained with the full friction): deflection 11.22 / 12.69 against 6.77 / 9.02 mm, tension
-// 1.49 / 2.37 against 1.09 / 2.35 MPa, both reversed. Drop WILL_FAIL once it holds.
+// KNOWN MISS, registered WILL_FAIL. In the CI runs (rain_through, session 13) the N = 2 upper
+// grid deflects and stretches more: 8.34 / 10.41 mm against 5.43 / 9.73 mm, and 3.10 / 4.54 MPa
+// against 0.50 / 2.46 MPa at 15 / 30 kPa. With split (session 8) it deflected more (12.62 /
+// 14.29 mm against 4.71 / 6.36) and the N = 1 grid was stretched more (1.31 / 2.45 MPa against
+// 0.22 / 0.41). At 20× in the CI box with rain_through, seed 6, the N = 1 grid deflects more
+// (4.57 / 5.53 against 3.97 / 5.35 mm) and is stretched more at 15 kPa, less at 30 (1.23 / 2.23
+// against 0.76 / 2.37 MPa). Drop WILL_FAIL once it holds.
 TEST(FootingGridOrder, OneGridDeflectsAndStretchesMoreThanTwo) {
   const FootingRuns r;
   ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
