@@ -84,6 +84,9 @@
 # 5.02 / 6.62, N = 2 12.25 / 14.12 against 11.92 / 13.43: max_rel 1.58, 0.344 and 0.049 (the
 # seed-7 runs scored against the seed-6 references).
 # Tolerance therefore 0.45 for N = 1, 1.3 times its measured 0.344 (the rule above).
+# Session 13 (rain_through; the reference regenerated with it): seed 6 3.36 / 6.47 mm, seed 7
+# 3.87 / 7.04 mm: max_rel 0.088. The tolerance stays 0.45: the split samples' 0.344 is the
+# larger scatter measured.
 run:
   local_damping: 0.2             # Table 2
 materials:

@@ -89,6 +89,8 @@
 # 5.02 / 6.62, N = 2 12.25 / 14.12 against 11.92 / 13.43: max_rel 1.58, 0.344 and 0.049 (the
 # seed-7 runs scored against the seed-6 references).
 # The tolerance stays 0.35: above both measured scatters of N = 2 (0.27 in session 7, 0.049 now).
+# Session 13 (rain_through; the reference regenerated with it): seed 6 9.04 / 11.15 mm, seed 7
+# 8.62 / 11.69 mm: max_rel 0.048. The tolerance stays 0.35.
 run:
   local_damping: 0.2             # Table 2
 materials:
