@@ -14,6 +14,11 @@
 # pitches between smooth walls is the same problem. What the slice changes: at 8 mean diameters
 # the wall-ordered layers at y = 0 and y = W are a larger share of the sand than in the 0.3 m
 # container. Full width (11 members, about 295,000 spheres): set the y extents to 0.3.
+# Measured effect of the slice (session 13, benchmarks/error_vs_runtime/footing_slice_width.sh,
+# the CI N = 0 box at this 20×): the 3-pitch slice settled 24-25 % less than the whole 0.3 m
+# strip in the mean of two samples (at the CI's 30× the thin slices settled 67-97 % more), while
+# samples of the whole strip agree within 0.3 mm. That is the bound this reduction carries, and
+# it does not shrink with more samples of the slice (docs/regression.md, "the footing slice width").
 #
 # Resolution: the paper's, mean diameter 10.2 mm (20 × D50 0.51 mm), standard deviation 2.0 mm,
 # truncated at ±2σ. Grid: the paper's SS-0 sheet (760 mm, 21 transverse members) cut to the slice
