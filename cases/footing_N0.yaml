@@ -52,6 +52,11 @@
 #                          not a state of rest. A stage past failure plunges at the speed cap.
 #   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
 #                          control (§4.1 "stress control mechanism").
+#   max_settlement 0.03 m  footing.max_settlement, 0.4 B: the run ends after the first increment
+#                          that leaves the footing deeper, a failed footing (the paper's Fig. 11
+#                          range is not given). Past failure an increment only plunges at the
+#                          speed cap, about 30 mm in its 0.6 s. N = 0 failed so in its 75 kPa
+#                          increment: 36.0 mm at its end (session 13).
 #   raining friction 5°    sample.generate.deposit.friction_angle: the sand is rained and settles
 #                          with tan 5° between the spheres and is loaded with Table 2's 0.68, the
 #                          placement calibrated so that the direct shear test of this sand gives
@@ -75,10 +80,10 @@
 #  - the stages (sessions 12-13, one thread, sharing two cores with other runs): 15 ms of CPU per
 #    DE step (0.19 µs per sphere-step, twice the early layers' rate), so the 7.2 s of loading at
 #    Δt 8.2e-6 s (878,000 steps) are about 3.7 h of CPU.
-# Measured result so far (binary 74c289b): 3.83 mm at 25 kPa, 6.86 mm at 50 kPa; at 75 kPa the
-# sand failed: the servo, at its speed cap, had reached 60.8 kPa at 20.4 mm, 0.29 s into the
-# increment. The run was stopped after that increment: the later increments would each plunge
-# about 30 mm at the speed cap.
+# Measured result (binary 74c289b, 256,022 DE steps of stages): 3.83 mm at 25 kPa, 6.86 mm at
+# 50 kPa; in the 75 kPa increment the sand failed: the pressure peaked at 74.1 kPa at 8.9 mm and
+# fell to 57.7 kPa at 36.0 mm by the increment's end (q_u about 74 kPa). The run was stopped
+# there on purpose: the later increments would each plunge about 30 mm at the servo's speed cap.
 # Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
 # checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
 # N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the
@@ -117,7 +122,7 @@ walls:
   # B = 76 mm across x, the whole slice along y; area B × W for the pressure.
   - {name: footing, point: [0.55, 0.040909, 0.92], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038, thickness: 0.05,
      area: 6.21818e-3}
-footing: {wall: footing, friction_angle: 34.216, place_on_surface: true}
+footing: {wall: footing, friction_angle: 34.216, place_on_surface: true, max_settlement: 0.03}  # 0.4 B: header
 stages:
   - name: settle                 # the transferred sand under gravity, footing clear
     duration: 0.3

@@ -62,6 +62,11 @@
 #                          not a state of rest. A stage past failure plunges at the speed cap.
 #   servo                  gain γ 0.3 (the default), speed cap 0.05 m/s: the footing's stress
 #                          control (§4.1 "stress control mechanism").
+#   max_settlement 0.03 m  footing.max_settlement, 0.4 B: the run ends after the first increment
+#                          that leaves the footing deeper, a failed footing (the paper's Fig. 11
+#                          range is not given). Past failure an increment only plunges at the
+#                          speed cap, about 30 mm in its 0.6 s. N = 0 failed so in its 75 kPa
+#                          increment: 36.0 mm at its end (session 13).
 #   raining friction 5°    sample.generate.deposit.friction_angle: the sand is rained and settles
 #                          with tan 5° between the spheres and is loaded with Table 2's 0.68, the
 #                          placement calibrated so that the direct shear test of this sand gives
@@ -137,7 +142,7 @@ walls:
   # B = 76 mm across x, the whole slice along y; area B × W for the pressure.
   - {name: footing, point: [0.55, 0.040909, 0.92], normal: [0, 0, -1], axis: [1, 0, 0], half_u: 0.038, thickness: 0.05,
      area: 6.21818e-3}
-footing: {wall: footing, friction_angle: 34.216, place_on_surface: true}
+footing: {wall: footing, friction_angle: 34.216, place_on_surface: true, max_settlement: 0.03}  # 0.4 B: header
 fe:
   mesh: geogrid
   geogrid:                       # SS-0 (docs/geogrid.md): 3 of 11 members across, all 21 along

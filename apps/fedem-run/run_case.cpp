@@ -174,6 +174,8 @@ void print_summary(std::ostream& o, const io::RunSummary& s, const std::vector<s
   for (const scene::StageResult& r : stages)
     o << "  " << std::left << std::setw(16) << r.name << std::right << (r.converged ? " converged    " : " NOT converged")
       << "  " << r.steps << " steps (" << r.reason << ")\n";
+  if (s.stages_not_run > 0)
+    o << "  the footing settled past footing.max_settlement: the last " << s.stages_not_run << " stages were not run\n";
   if (s.footing) print_bearing_capacity(o, s, stages);
   if (!s.errors.empty()) {
     o << "reference          points     RMS abs     max abs     RMS rel     max rel  tolerance\n";
@@ -202,7 +204,8 @@ void write_summary_json(const std::string& path, const io::RunSummary& s, const 
       << ", \"steps\": " << r.steps << ", \"end_time\": " << json_number(r.end_time) << ", \"reason\": \""
       << json_escape(r.reason) << "\"}";
   }
-  o << "\n  ],\n  \"converged\": " << (s.converged ? "true" : "false") << ",\n  \"ultimate_bearing_capacity\": ";
+  o << "\n  ],\n  \"stages_not_run\": " << s.stages_not_run << ",\n  \"converged\": " << (s.converged ? "true" : "false")
+    << ",\n  \"ultimate_bearing_capacity\": ";
   if (const auto& b = s.bearing_capacity) {
     const bool runaway = b->criterion == scene::BearingCapacity::Criterion::kRunaway;
     auto name_or_null = [&](int k) {
@@ -479,6 +482,7 @@ int run_case_main(int argc, char** argv) {
     s.de_steps = scene.has_de() ? scene.de().step_count() : 0;
     s.fe_steps = scene.has_fe() ? scene.fe().step_count() : 0;
     s.stages = static_cast<int>(runner.state().results.size());
+    s.stages_not_run = static_cast<int>(c.stages.size()) - s.stages;
     s.converged = runner.all_converged();
     for (const scene::ReferenceSpec& r : c.references) {
       std::vector<double> x = writer->series(r.x), y = writer->series(r.y);

@@ -655,6 +655,7 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     if (ft["friction_angle"]) spec.friction = std::tan(ft["friction_angle"].as<double>() * std::numbers::pi / 180.0);
     spec.place_on_surface = ft["place_on_surface"].as<bool>();
     spec.peak_drop = ft["peak_drop"].as<double>();
+    if (ft["max_settlement"]) spec.max_settlement = ft["max_settlement"].as<double>();
     if (spec.place_on_surface && !c.sample)
       rep.fail(ft["place_on_surface"], "footing.place_on_surface", "needs a sample to place the footing on");
     c.footing = spec;

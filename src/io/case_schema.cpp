@@ -238,6 +238,10 @@ std::vector<KeySpec> build_schema() {
   s.push_back(real("footing.peak_drop", D, "0.05", "-", 0.0, 1.0, true, true,
                    "displacement-controlled footing: the ultimate bearing capacity is the peak of the "
                    "pressure-settlement curve once the pressure has fallen this fraction below it (docs/bearing_capacity.md)"));
+  s.push_back(positive("footing.max_settlement", O, "", "m",
+                       "end the run, finished, at the end of the first stage after which the footing has settled more "
+                       "than this (a failed footing: later increments would plunge at the servo's speed cap); the "
+                       "summary gives the stages not run. Absent = run every stage"));
   // ---- stages -------------------------------------------------------------------------------
   s.push_back(list("stages", R, "the loading stages, run in order"));
   s.push_back(text("stages[].name", R, "", "stage name (output and log)"));

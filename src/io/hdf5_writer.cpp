@@ -331,6 +331,7 @@ void Hdf5Writer::write_summary(const RunSummary& s) {
   detail::write_attribute(g.get(), "de_steps", s.de_steps);
   detail::write_attribute(g.get(), "fe_steps", s.fe_steps);
   detail::write_attribute(g.get(), "stages", static_cast<long>(s.stages));
+  detail::write_attribute(g.get(), "stages_not_run", static_cast<long>(s.stages_not_run));
   detail::write_attribute(g.get(), "converged", static_cast<long>(s.converged ? 1 : 0));
   if (s.footing) {
     const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -150,18 +150,27 @@ TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
   }
 }
 
-/// The three CI footing runs, checked to load in the same stages to the same pressures.
+/// The three footing runs, checked to load in the same stages to the same pressures. A run that
+/// ended at footing.max_settlement (a failed footing) has fewer stages: the loading stages all
+/// three ran are the ones compared.
 struct FootingRuns {
   OutputFile n0{run_output("footing_N0")}, n1{run_output("footing_N1")}, n2{run_output("footing_N2")};
-  std::vector<std::size_t> loads = loading_stage_ends(n1);
+  std::vector<std::size_t> loads = common_loads();
+
+  std::vector<std::size_t> common_loads() const {
+    const std::size_t ran = std::min({stage_ends(n0, "stage").value.size(), stage_ends(n1, "stage").value.size(),
+                                      stage_ends(n2, "stage").value.size()});
+    std::vector<std::size_t> out;
+    for (std::size_t k : loading_stage_ends(n1))
+      if (k < ran) out.push_back(k);
+    return out;
+  }
 };
 
 void expect_same_loading(const FootingRuns& r) {
-  ASSERT_GE(r.loads.size(), 2u) << "footing_N1 has fewer than two loading stages";
+  ASSERT_GE(r.loads.size(), 2u) << "the footing runs share fewer than two loading stages";
   const StageEnds q0 = stage_ends(r.n0, "footing_pressure"), q1 = stage_ends(r.n1, "footing_pressure"),
                   q2 = stage_ends(r.n2, "footing_pressure");
-  ASSERT_EQ(q0.value.size(), q1.value.size()) << "N = 0 and N = 1 have different stages";
-  ASSERT_EQ(q2.value.size(), q1.value.size()) << "N = 2 and N = 1 have different stages";
   for (std::size_t k : r.loads) {  // the servo holds each target to its tolerance (2 %)
     ASSERT_NEAR(q0.value[k], q1.value[k], 0.05 * q1.value[k]) << "stage " << k << ": N = 0 and N = 1 pressures differ";
     ASSERT_NEAR(q2.value[k], q1.value[k], 0.05 * q1.value[k]) << "stage " << k << ": N = 2 and N = 1 pressures differ";

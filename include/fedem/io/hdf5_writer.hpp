@@ -51,6 +51,7 @@ struct RunSummary {
   long de_steps = 0;
   long fe_steps = 0;
   int stages = 0;
+  int stages_not_run = 0;     ///< stages left when the footing settled past footing.max_settlement
   bool converged = false;
   std::vector<scene::ReferenceError> errors;
   /// Footing cases: whether the curve was recorded (footing_pressure, footing_settlement and

@@ -169,6 +169,10 @@ struct FootingSpec {
   /// Displacement control: the fall after the peak of the pressure–settlement curve, as a
   /// fraction of the peak, that makes it the ultimate bearing capacity (bearing_capacity.hpp).
   double peak_drop = 0.05;
+  /// End the run, finished, at the end of the first stage after which the footing has settled
+  /// more than this [m]: a footing that has failed (the later increments would only plunge at
+  /// the servo's speed cap). Infinite = run every stage.
+  double max_settlement = std::numeric_limits<double>::infinity();
 };
 
 /// A wall's control for one stage (`stages[].walls[]`).

@@ -104,6 +104,9 @@ class Scene {
   [[nodiscard]] bool has_clamp() const { return fe_ != nullptr && clamp_group_ >= 0; }
   /// Clamp reaction along the pull direction [N] (has_clamp() only).
   [[nodiscard]] double clamp_force() const;
+  /// The footing's settlement: its wall's displacement along its normal since the start [m]
+  /// (a case with a footing).
+  [[nodiscard]] double footing_settlement() const;
   /// A stage target is still being approached (a footing moving to its settlement).
   [[nodiscard]] bool target_pending() const { return footing_moving_; }
 
@@ -168,7 +171,6 @@ class Scene {
   void build_columns();
   [[nodiscard]] double layer_deflection(int layer) const;
   [[nodiscard]] double layer_tension(int layer) const;
-  [[nodiscard]] double footing_settlement() const;
 
   const CaseDescription* c_;
   std::unique_ptr<de::Solver> de_;

@@ -88,6 +88,35 @@ TEST(BearingCapacityCli, IncrementNotCarriedBracketsTheCapacity) {
   EXPECT_NE(r.output.find("kPa <= q_u < 2e+04 kPa (stage 'q 20 MPa' not carried"), std::string::npos) << r.output;
 }
 
+// footing.max_settlement: once the footing has settled past it at a stage end, the run ends,
+// finished, and says how many stages it did not run. The stages it ran are those of the run
+// without the limit, bit for bit.
+TEST(BearingCapacityCli, RunEndsOnceTheFootingSettledPastMaxSettlement) {
+  ScratchDir dir;
+  write_file(dir.file("base.yaml"), kFootingCase);
+  const auto base = run_fedem(dir.path().string(), "base.yaml -o base.h5 -q");
+  ASSERT_EQ(base.status, 0) << base.output;
+  const double settled = stage_end(fedem::io::OutputFile(dir.file("base.h5")), "footing_settlement", 1);
+  ASSERT_GT(settled, 0.0);
+
+  std::string text = std::string(kFootingCase) +
+                     "  - {name: q 30 kPa, footing: {pressure: 30.0e3}, limits: {max_steps: 200000}, check_every: 500}\n"
+                     "  - {name: q 40 kPa, footing: {pressure: 40.0e3}, limits: {max_steps: 200000}, check_every: 500}\n";
+  text.replace(text.find("footing: {wall: footing}"), 24,
+               "footing: {wall: footing, max_settlement: " + std::to_string(0.5 * settled) + "}");
+  write_file(dir.file("limited.yaml"), text);
+  const auto r = run_fedem(dir.path().string(), "limited.yaml -o out.h5 --summary s.json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("the last 2 stages were not run"), std::string::npos) << r.output;
+  EXPECT_NE(read_file(dir.file("s.json")).find("\"stages_not_run\": 2"), std::string::npos);
+  const fedem::io::OutputFile f(dir.file("out.h5"));
+  EXPECT_EQ(f.summary("stages"), 2.0);
+  EXPECT_EQ(f.summary("stages_not_run"), 2.0);
+  const std::vector<double> stage = f.series("stage").values;
+  EXPECT_EQ(stage.back(), 1.0) << "a stage after the footing passed max_settlement was run";
+  EXPECT_EQ(stage_end(f, "footing_settlement", 1), settled);
+}
+
 TEST(BearingCapacityCli, CaseWithoutFootingHasNone) {
   ScratchDir dir;
   write_file(dir.file("case.yaml"), fedem::test::small_de_case(1000, 200));
