@@ -258,7 +258,8 @@ void Scene::build_de(const de::ParticleSet* restored, const PreparationHooks& ho
   } else if (dense) {
     // With split placement the sand is placed around the grid as in the test: each slab of the
     // box between the mesh layers' z ranges is prepared on its own, the layer faces acting as
-    // smooth walls. Otherwise the whole box is one slab.
+    // smooth walls; with rain_through a slab above a grid is rained onto the grid's elements and
+    // the sand under it instead. Otherwise the whole box is one slab.
     const CouplingSpec::Placement placement = c.coupling ? c.coupling->sample_placement : CouplingSpec::Placement::kKeep;
     const bool through = placement == CouplingSpec::Placement::kRainThrough;
     const bool split = placement == CouplingSpec::Placement::kSplit || through;
