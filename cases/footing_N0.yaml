@@ -72,18 +72,21 @@
 #                          CI runs were bitwise unchanged by the block.
 #   cloud solid fraction   0.4: the released cloud of a layer fits under the 1.0 m cap.
 #
-# Run time: not yet run end to end. Measured:
-#  - the preparation (session 12): 36 layers in 1,084,611 DE steps over a bed growing to 80,086
-#    spheres (3.66e10 sphere-steps; 77,877 kept after levelling, porosity 0.413), 1.74 h wall and
-#    2.17 h CPU, with 8 layers on one thread and 28 on two while the machine also built and
-#    tested (two threads gave no gain on this VM);
-#  - the stages (sessions 12-13, one thread, sharing two cores with other runs): 15 ms of CPU per
-#    DE step (0.19 µs per sphere-step, twice the early layers' rate), so the 7.2 s of loading at
-#    Δt 8.2e-6 s (878,000 steps) are about 3.7 h of CPU.
-# Measured result (binary 74c289b, 256,022 DE steps of stages): 3.83 mm at 25 kPa, 6.86 mm at
-# 50 kPa; in the 75 kPa increment the sand failed: the pressure peaked at 74.1 kPa at 8.9 mm and
-# fell to 57.7 kPa at 36.0 mm by the increment's end (q_u about 74 kPa). The run was stopped
-# there on purpose: the later increments would each plunge about 30 mm at the servo's speed cap.
+# Run time, measured: end to end to failure (session 13, binary 3ca81b8): 73 min wall and
+# 69 min CPU over 2 processes (one thread, then two; the wall time includes a pause), the preparation taken from the
+# deposit cache (seconds). The run ends by footing.max_settlement after the 75 kPa increment:
+# 4 of the 13 stages, 256,022 DE steps of stages; the summary: 50 kPa <= q_u < 75 kPa.
+#  - Two threads ran the stages at 117 steps/s on the idle machine, one thread at 66-70 (15 ms of
+#    CPU per DE step, 0.19 µs per sphere-step): 1.7 times as fast.
+#  - Without the cache, add the preparation (session 12): 36 layers in 1,084,611 DE steps over a
+#    bed growing to 80,086 spheres (77,877 kept after levelling, porosity 0.413), 1.74 h wall and
+#    2.17 h CPU, 8 layers on one thread and 28 on two while the machine also built and tested
+#    (where two threads gave no gain).
+# Measured result: 3.83 mm at 25 kPa, 6.86 mm at 50 kPa; in the 75 kPa increment the sand
+# failed: the pressure peaked at 74.1 kPa at 8.9 mm and fell to 57.7 kPa at 36.0 mm by the
+# increment's end (q_u about 74 kPa). cases/reference/footing_N0_20xD50.csv is this curve (the
+# stage ends), the reference named below. The stage records are bitwise those of session 12's
+# run of the case without max_settlement (binary 74c289b, split over three processes).
 # Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
 # checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
 # N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the
@@ -180,3 +183,8 @@ outputs:
   series: [time, stage, steps, unbalanced_force, footing_pressure, footing_settlement]
   stress_cells:                  # Fig. 14: under the footing centre, 19 mm (B/4) cells to 0.3 m (4 B)
     - {name: centre_column, point: [0.55, 0.040909, 0.9], direction: [0, 0, -1], size: 0.019, width: 0.076, count: 16}
+references:
+  # This case at the paper's resolution, its own run (the header of the file says which): the
+  # error of a run of this case against it is reported, not checked.
+  - {name: paper_resolution, file: reference/footing_N0_20xD50.csv, x: stage, y: footing_settlement,
+     model_points: stage_ends}
