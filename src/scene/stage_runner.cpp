@@ -93,12 +93,11 @@ StageRunner::Outcome StageRunner::run(const std::atomic<bool>* stop, const std::
   const int n = static_cast<int>(c.stages.size());
   while (state_.stage < n) {
     const StageSpec& s = c.stages[static_cast<std::size_t>(state_.stage)];
-    // Between two stages: a footing settled past footing.max_settlement has failed; the run ends.
+    // Between two stages: a footing settled past footing.max_settlement has failed; the run ends
+    // (kFinished with stages left: state().results holds fewer than the case's stages).
     if (!state_.stage_started && state_.stage > 0 && c.footing &&
-        scene_.footing_settlement() > c.footing->max_settlement) {
-      ended_at_max_settlement_ = true;
+        scene_.footing_settlement() > c.footing->max_settlement)
       return Outcome::kFinished;
-    }
     if (!state_.stage_started) {
       scene_.start_stage(s);
       state_.stage_started = true;

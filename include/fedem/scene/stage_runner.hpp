@@ -83,9 +83,6 @@ class StageRunner {
   [[nodiscard]] const RunnerState& state() const { return state_; }
   /// True if every finished stage converged.
   [[nodiscard]] bool all_converged() const;
-  /// The run ended before its last stage because the footing had settled past
-  /// footing.max_settlement (run() returned kFinished with stages left).
-  [[nodiscard]] bool ended_at_max_settlement() const { return ended_at_max_settlement_; }
 
  private:
   /// At a convergence check: whether the clamp-force drift window that just closed stayed
@@ -99,7 +96,6 @@ class StageRunner {
   Scene& scene_;
   Recorder& recorder_;
   RunnerState state_;
-  bool ended_at_max_settlement_ = false;
   std::vector<double> row_;
 };
 
