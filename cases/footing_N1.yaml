@@ -90,13 +90,16 @@
 #                          and 3-68 % (N = 2; 7.90 → 13.24 mm at 15 kPa with seed 6); n = 1 is
 #                          also the closer to the 20× resolution on N = 1 (docs/regression.md).
 #
-# Run time: not yet run end to end (session 13 restarted it with rain_through; it resumes from
-# its checkpoint). Session 12's run with split placement reached 25 kPa and was stopped in
-# session 13 (docs/regression.md, "the sand at the grids").
-# Measured: with N = 0's 35-layer bed from the deposit cache, the preparation (the one layer
-# rained through the grid) took 1.3 min: porosity 0.4137 (split: 0.4142). The stages run at
-# about 15-17 ms of CPU per DE step on one thread (session 13, split placement), so the 7.2 s of
-# loading are about 4 h of CPU. Without the cache, add N = 0's preparation, about 2.2 h of CPU.
+# Run time, measured (session 14, binary 0754e4b, with N = 0's 35-layer bed from the deposit
+# cache): the preparation (the one layer rained through the grid) took 0.57 min, porosity 0.4137.
+# The stages ran at 61-76 DE steps/s on one thread beside N = 2 (13-16 ms of CPU per DE step),
+# about 2.25 h to the end of the 150 kPa increment, then resumed with two threads (bitwise the
+# same). End to end: 8894 s wall, 9409 s CPU over 2 processes, 570,754 DE steps of stages; the
+# run ended by footing.max_settlement after the 175 kPa increment (8 of 13 stages). It carried
+# every increment, with no failure under pressure control (q_u: none): stage ends 5.92, 8.64,
+# 10.84, 14.01, 20.49, 26.07 and 31.60 mm at 25-175 kPa (docs/regression.md, "the paper-scale
+# footings with rain_through"). The curve ships as cases/reference/footing_N1_20xD50.csv.
+# Without the cache, add N = 0's preparation, about 2.2 h of CPU.
 # Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
 # checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
 # N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the
@@ -216,3 +219,8 @@ outputs:
            layer0_max_deflection, layer0_max_tension]
   stress_cells:                  # Fig. 14: under the footing centre, 19 mm (B/4) cells to 0.3 m (4 B)
     - {name: centre_column, point: [0.55, 0.040909, 0.9], direction: [0, 0, -1], size: 0.019, width: 0.076, count: 16}
+references:
+  # This case at the paper's resolution, its own run (the header of the file says which): the
+  # error of a run of this case against it is reported, not checked.
+  - {name: paper_resolution, file: reference/footing_N1_20xD50.csv, x: stage, y: footing_settlement,
+     model_points: stage_ends}

@@ -90,13 +90,14 @@
 #                          and 3-68 % (N = 2; 7.90 → 13.24 mm at 15 kPa with seed 6); n = 1 is
 #                          also the closer to the 20× resolution on N = 1 (docs/regression.md).
 #
-# Run time: not yet run end to end (session 13 restarted it with rain_through; it resumes from
-# its checkpoint). Session 12's run with split placement reached 25 kPa and was stopped in
-# session 13 (docs/regression.md, "the sand at the grids").
-# Measured: with N = 0's 34-layer bed from the deposit cache, the preparation (one layer
-# rained through each grid) took 3.9 min on a loaded machine: porosity 0.4141 (split: 0.4154).
-# The stages run at about 15-18 ms of CPU per DE step on one thread (session 13, split
-# placement), so the 7.2 s of loading at Δt 7.9e-6 s are about 4 h of CPU. Without the cache, add N = 0's preparation, about 2.2 h of CPU.
+# Run time, measured (session 14, binary 0754e4b, one thread, beside N = 1 on the other core):
+# with N = 0's 34-layer bed from the deposit cache, the preparation (one layer rained through
+# each grid) took 1.6 min, porosity 0.4141. The stages ran at 55-67 DE steps/s (15-18 ms of CPU
+# per DE step). Not yet to its end: paused mid-way through the 150 kPa increment (stage 7 of 13,
+# t = 3.61 s, 19.7 mm, 2.24 h of CPU) for the end of the session; it resumes from its
+# checkpoint. It carried every increment to 125 kPa: stage ends 5.12, 7.46, 10.15, 12.19 and
+# 13.65 mm at 25-125 kPa (docs/regression.md, "the paper-scale footings with rain_through").
+# Without the cache, add N = 0's preparation, about 2.2 h of CPU.
 # Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
 # checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
 # N = 1 and 2 take the 35 and 34 layers under their grids from N = 0's beds, bit for bit the
