@@ -28,6 +28,8 @@ Mesh checked(Mesh mesh) {
 void check_settings(const RelaxationSettings& s, const ElasticMaterial& material) {
   if (!(std::isfinite(s.time_step) && s.time_step >= 0.0))
     throw InputError("relaxation settings: time_step must be >= 0 s (0 = automatic)");
+  if (s.kinematics == Kinematics::kCorotational && s.product != StiffnessProduct::kElementByElement)
+    throw InputError("relaxation settings: corotational kinematics needs the element-by-element product");
   if (!(s.time_step_safety > 0.0 && s.time_step_safety <= 1.0))
     throw InputError("relaxation settings: time_step_safety must be in (0, 1]");
   if (!(s.mass_scale >= 1.0 && std::isfinite(s.mass_scale)))
@@ -55,9 +57,11 @@ RelaxationSolver::RelaxationSolver(Mesh mesh, const ElasticMaterial& material, R
     : mesh_(checked(std::move(mesh))),
       material_(material),
       settings_(settings),
-      stiffness_((check_settings(settings, material), mesh_), material, settings.element, settings.product) {
+      stiffness_((check_settings(settings, material), mesh_), material, settings.element, settings.product, true,
+                 settings.kinematics) {
   const Index ndof = 3 * mesh_.node_count();
-  row_sums_ = stiffness_.absolute_row_sums();
+  row_sums_ = settings_.kinematics == Kinematics::kCorotational ? stiffness_.rotation_invariant_row_bounds()
+                                                                 : stiffness_.absolute_row_sums();
   node_stiffness_ = Eigen::VectorXd::Zero(ndof);
   u_ = v_ = internal_ = previous_internal_ = loads_ = external_ = reactions_ = base_ = smoothed_velocity_ =
       smoothed_increment_ = Eigen::VectorXd::Zero(ndof);
@@ -234,7 +238,7 @@ void RelaxationSolver::step() {
   if (dirty_) prepare();
   evaluated_state_settled_ = !any_constraint_moving();
   previous_internal_.swap(internal_);  // keep K x^{n−1} for the adaptive damping
-  stiffness_.apply(u_, internal_);
+  stiffness_.internal_force(u_, internal_);
   const bool adaptive = settings_.damping == DampingKind::kAdaptive;
 
   const Index ndof = stiffness_.dof_count();
@@ -358,7 +362,8 @@ Hex8GaussStress RelaxationSolver::gauss_stress(Index element) const {
   const Hex8& c = mesh_.elements.at(static_cast<std::size_t>(element));
   Hex8Vector ue;
   for (int a = 0; a < 8; ++a) ue.segment<3>(3 * a) = u_.segment<3>(3 * c[static_cast<std::size_t>(a)]);
-  return hex8_gauss_stress(element_coordinates(mesh_, element), material_.elasticity_matrix(), ue, settings_.element);
+  return hex8_gauss_stress(element_coordinates(mesh_, element), material_.elasticity_matrix(), ue, settings_.element,
+                           settings_.kinematics);
 }
 
 std::vector<Hex8GaussStress> RelaxationSolver::gauss_stresses() const {

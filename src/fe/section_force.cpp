@@ -72,9 +72,10 @@ double nodal_force(const SectionModel& model, const Eigen::VectorXd& u, int memb
                        " between its nodes; put the section on a plane of nodes or use kGaussStress");
     if (!touches) continue;
     const Hex8& element = model.mesh.elements[static_cast<std::size_t>(me.elements[k])];
-    const Hex8Vector f = hex8_stiffness(coordinates_of(model.mesh, element), model.material.elasticity_matrix(),
-                                        model.formulation) *
-                         displacements_of(u, element);
+    const Hex8Coordinates x = coordinates_of(model.mesh, element);
+    const Hex8Vector f =
+        hex8_internal_force(x, hex8_stiffness(x, model.material.elasticity_matrix(), model.formulation),
+                            displacements_of(u, element), model.kinematics);
     double sum = 0.0;
     for (std::size_t a = 0; a < 8; ++a)
       if (std::abs(s[a]) <= tol) sum += section.axis.dot(f.segment<3>(3 * static_cast<Index>(a)));
@@ -106,7 +107,8 @@ double gauss_stress_force(const SectionModel& model, const Eigen::VectorXd& u, i
       const Hex8& element = model.mesh.elements[static_cast<std::size_t>(me.elements[k])];
       const Hex8Coordinates x = coordinates_of(model.mesh, element);
       const Hex8GaussStress stress = hex8_gauss_stress(x, model.material.elasticity_matrix(),
-                                                       displacements_of(u, element), model.formulation);
+                                                       displacements_of(u, element), model.formulation,
+                                                       model.kinematics);
       double integral = 0.0;  // ∫ σ_nn dV, Gauss weights are 1
       for (int g = 0; g < 8; ++g)
         integral += hex8_jacobian(x, hex8_gauss_point(g)).determinant() * normal_stress(stress.col(g), section.axis);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "fedem/core/error.hpp"
 
@@ -99,8 +100,10 @@ SparseMatrix assemble_stiffness(const Mesh& mesh, const ElasticMaterial& materia
 }
 
 StiffnessOperator::StiffnessOperator(const Mesh& mesh, const ElasticMaterial& material, Hex8Formulation formulation,
-                                     StiffnessProduct product, bool share_identical_elements)
-    : node_count_(mesh.node_count()), product_(product), connectivity_(mesh.elements) {
+                                     StiffnessProduct product, bool share_identical_elements, Kinematics kinematics)
+    : node_count_(mesh.node_count()), product_(product), kinematics_(kinematics), connectivity_(mesh.elements) {
+  if (kinematics == Kinematics::kCorotational && product == StiffnessProduct::kAssembledSparse)
+    throw InputError("corotational kinematics needs the element-by-element product (rotations are per element)");
   const auto ne = static_cast<std::size_t>(mesh.element_count());
   matrix_of_element_.resize(ne);
   std::map<ShapeKey, Index> seen;
@@ -115,6 +118,10 @@ StiffnessOperator::StiffnessOperator(const Mesh& mesh, const ElasticMaterial& ma
     }
     try {
       element_matrices_.push_back(hex8_stiffness(x, material.elasticity_matrix(), formulation));
+      if (kinematics == Kinematics::kCorotational) {
+        element_relative_.push_back(relative_to_mean(x));
+        element_gradients_.push_back(hex8_centroid_gradients(x));
+      }
     } catch (const InputError& err) {
       throw InputError("element " + std::to_string(e) + ": " + err.what());
     }
@@ -145,6 +152,31 @@ Eigen::VectorXd StiffnessOperator::absolute_row_sums() const {
   for (int r = 0; r < matrix_.outerSize(); ++r)
     for (SparseMatrix::InnerIterator it(matrix_, r); it; ++it) s(r) += std::abs(it.value());
   return s;
+}
+
+Eigen::VectorXd StiffnessOperator::rotation_invariant_row_bounds() const {
+  Eigen::VectorXd bound = Eigen::VectorXd::Zero(dof_count());
+  for (Index n = 0; n < node_count_; ++n) {
+    // Block row n of K: Frobenius norms of its 3×3 blocks, gathered column block by column block.
+    std::map<Index, double> block_squares;
+    for (int c = 0; c < 3; ++c)
+      for (SparseMatrix::InnerIterator it(matrix_, static_cast<int>(3 * n + c)); it; ++it)
+        block_squares[static_cast<Index>(it.col() / 3)] += it.value() * it.value();
+    double sum = 0.0;
+    for (const auto& [node, square] : block_squares) sum += std::sqrt(square);
+    bound.segment<3>(3 * n).setConstant(sum);
+  }
+  return bound;
+}
+
+void StiffnessOperator::internal_force(const Eigen::VectorXd& u, Eigen::VectorXd& f) {
+  if (kinematics_ == Kinematics::kSmallStrain) {
+    apply(u, f);
+    return;
+  }
+  FEDEM_VERIFY(u.size() == dof_count(), "stiffness operator: displacement vector has the wrong size");
+  f.resize(dof_count());
+  corotational_forces(u, f);
 }
 
 void StiffnessOperator::apply(const Eigen::VectorXd& u, Eigen::VectorXd& f) {
@@ -184,6 +216,35 @@ void StiffnessOperator::apply_element_by_element(const Eigen::VectorXd& u, Eigen
     Eigen::Map<Hex8Vector>(slots + 24 * e).noalias() =
         element_matrices_[static_cast<std::size_t>(matrix_of_element_[static_cast<std::size_t>(e)])] * ue;
   }
+  sum_element_slots(f);
+}
+
+void StiffnessOperator::corotational_forces(const Eigen::VectorXd& u, Eigen::VectorXd& f) {
+  const auto ne = static_cast<std::ptrdiff_t>(connectivity_.size());
+  const double* x = u.data();
+  double* slots = element_forces_.data();
+  std::ptrdiff_t inverted = -1;  // the largest inverted element id, if any
+#pragma omp parallel for schedule(static) if (ne >= kParallelElements) reduction(max : inverted)
+  for (std::ptrdiff_t e = 0; e < ne; ++e) {
+    const Hex8& c = connectivity_[static_cast<std::size_t>(e)];
+    Hex8Vector ue;
+    for (int a = 0; a < 8; ++a)
+      ue.segment<3>(3 * a) = Eigen::Map<const Eigen::Vector3d>(x + 3 * c[static_cast<std::size_t>(a)]);
+    const auto m = static_cast<std::size_t>(matrix_of_element_[static_cast<std::size_t>(e)]);
+    const CorotatedElement r = corotate(element_relative_[m], element_gradients_[m], ue);
+    if (!r.rotation.allFinite()) inverted = std::max(inverted, e);
+    Eigen::Map<Hex8Vector> out(slots + 24 * e);
+    out.noalias() = element_matrices_[m] * r.local_displacement;
+    for (int a = 0; a < 8; ++a) out.segment<3>(3 * a) = r.rotation * out.segment<3>(3 * a).eval();
+  }
+  if (inverted >= 0)
+    throw InstabilityError("corotational hex8: element " + std::to_string(inverted) +
+                           " is inverted (det F <= 0 at its centroid): the FE displacements are unphysical");
+  sum_element_slots(f);
+}
+
+void StiffnessOperator::sum_element_slots(Eigen::VectorXd& f) const {
+  const double* slots = element_forces_.data();
   const Index nn = node_count_;
   double* y = f.data();
 #pragma omp parallel for schedule(static) if (nn >= kParallelRows / 3)

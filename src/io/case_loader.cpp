@@ -590,6 +590,8 @@ CaseDescription convert(const YAML::Node& root, const Reporter& rep, const std::
     fe::RelaxationSettings& rs = m.relaxation;
     rs.element = f["element"].as<std::string>() == "incompatible" ? fe::Hex8Formulation::kIncompatibleModes
                                                                   : fe::Hex8Formulation::kStandard;
+    rs.kinematics = f["kinematics"].as<std::string>() == "corotational" ? fe::Kinematics::kCorotational
+                                                                         : fe::Kinematics::kSmallStrain;
     rs.mass = f["mass"].as<std::string>() == "physical" ? fe::MassKind::kPhysical : fe::MassKind::kFictitious;
     rs.time_step = f["time_step"].as<double>();
     rs.damping = f["damping"].as<std::string>() == "fixed" ? fe::DampingKind::kFixed : fe::DampingKind::kAdaptive;

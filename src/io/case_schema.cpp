@@ -198,6 +198,9 @@ std::vector<KeySpec> build_schema() {
                    "sets named `layer<k>.<set>` and an element set `layer<k>`; absent = one grid"));
   s.push_back(vec3("fe.geogrid.layers[].offset", R, "", "m", "shift of this copy from fe.geogrid.origin"));
   s.push_back(choice("fe.element", D, "standard", "standard|incompatible", "hex8 formulation (incompatible modes for bending)"));
+  s.push_back(choice("fe.kinematics", D, "small_strain", "small_strain|corotational",
+                     "small strain (the paper's) or element-level corotational: large rotations of the members, "
+                     "the stretch of a sagging grid (fedem/fe/corotation.hpp)"));
   s.push_back(choice("fe.mass", D, "fictitious", "fictitious|physical", "relaxation masses or physical masses"));
   s.push_back(nonnegative("fe.time_step", D, "0", "s", "FE step; 0 = automatic (see fedem/fe/relaxation_solver.hpp)"));
   s.push_back(choice("fe.damping", D, "adaptive", "adaptive|fixed", "dynamic-relaxation damping c"));

@@ -191,7 +191,7 @@ void Hdf5Writer::stage_end(int stage, const scene::StageResult& r, const scene::
         const fe::RelaxationSolver& fe = scene.fe();
         const fe::ElasticMaterial material(c.materials.structure->young_modulus, c.materials.structure->poisson_ratio,
                                            c.materials.structure->density);
-        const fe::SectionModel model{fe.mesh(), material, fe.settings().element};
+        const fe::SectionModel model{fe.mesh(), material, fe.settings().element, fe.settings().kinematics};
         std::vector<double> tension;
         tension.reserve(pts.size());
         for (const auto& q : pts) {

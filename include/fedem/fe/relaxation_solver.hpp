@@ -65,6 +65,9 @@ enum class DampingKind {
 struct RelaxationSettings {
   Hex8Formulation element = Hex8Formulation::kStandard;            ///< the paper's element by default
   StiffnessProduct product = StiffnessProduct::kElementByElement;  ///< faster on geogrids (measured)
+  /// Small strain (the paper's) or corotational (large rotations: fedem/fe/corotation.hpp; needs
+  /// the element-by-element product, and bounds the step by rotation-invariant row bounds).
+  Kinematics kinematics = Kinematics::kSmallStrain;
   MassKind mass = MassKind::kFictitious;
   /// Δt [s]. Physical masses: 0 = automatic (time_step_safety × bound), > 0 forced as given.
   /// Fictitious masses: the step the masses are scaled for; 0 = 1 s (the relaxation path does
@@ -173,7 +176,7 @@ class RelaxationSolver {
   [[nodiscard]] Vec3 position(Index node) const {
     return mesh_.nodes[static_cast<std::size_t>(node)] + displacement(node);
   }
-  /// Internal forces K x [N] of the last evaluated state.
+  /// Internal forces f_int(x) [N] of the last evaluated state (K x for small strain).
   [[nodiscard]] const Eigen::VectorXd& internal_forces() const { return internal_; }
   /// Gauss-point stresses of every element [Pa] for the current displacements.
   [[nodiscard]] std::vector<Hex8GaussStress> gauss_stresses() const;
@@ -210,7 +213,7 @@ class RelaxationSolver {
   ElasticMaterial material_;
   RelaxationSettings settings_;
   StiffnessOperator stiffness_;
-  Eigen::VectorXd row_sums_;        ///< Σ_j |K_ij|
+  Eigen::VectorXd row_sums_;        ///< Σ_j |K_ij| (corotational: Σ_j ‖K_ij‖_F over node blocks)
   Eigen::VectorXd physical_mass_;   ///< ρ ∫ N_i dV per dof (empty for fictitious masses)
   Eigen::VectorXd node_stiffness_;  ///< k_i per dof [N/m]
   Eigen::VectorXd mass_, inv_mass_;

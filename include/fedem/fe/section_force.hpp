@@ -3,7 +3,9 @@
 ///
 /// A section is the plane s = (X − point)·axis = 0 through `point` with unit normal `axis`
 /// (global frame, the pull direction: the grid's local x for a generated grid). X are reference
-/// (undeformed) coordinates, small strain.
+/// (undeformed) coordinates. The element forces and stresses are those of the model's kinematics
+/// (small strain, or corotational: then P is the global component along `axis` of the force in
+/// the rotated member, P cos θ for a member rotated by θ out of the section's normal).
 ///
 /// The tensile force of longitudinal member j at a section, P = ∫_A σ_nn dA over the member's
 /// cross-section (n = axis, tension positive), is computed in one of two ways:
@@ -29,6 +31,7 @@
 #include <vector>
 
 #include "fedem/core/types.hpp"
+#include "fedem/fe/corotation.hpp"
 #include "fedem/fe/elastic_material.hpp"
 #include "fedem/fe/hex8_element.hpp"
 #include "fedem/fe/mesh.hpp"
@@ -51,6 +54,7 @@ struct SectionModel {
   const Mesh& mesh;
   const ElasticMaterial& material;
   Hex8Formulation formulation = Hex8Formulation::kStandard;
+  Kinematics kinematics = Kinematics::kSmallStrain;
 };
 
 /// Tensile force P [N] of longitudinal member `member` (MemberTag::kLongitudinal elements with
