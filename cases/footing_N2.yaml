@@ -90,13 +90,16 @@
 #                          and 3-68 % (N = 2; 7.90 → 13.24 mm at 15 kPa with seed 6); n = 1 is
 #                          also the closer to the 20× resolution on N = 1 (docs/regression.md).
 #
-# Run time, measured (session 14, binary 0754e4b, one thread, beside N = 1 on the other core):
-# with N = 0's 34-layer bed from the deposit cache, the preparation (one layer rained through
-# each grid) took 1.6 min, porosity 0.4141. The stages ran at 55-67 DE steps/s (15-18 ms of CPU
-# per DE step). Not yet to its end: paused mid-way through the 150 kPa increment (stage 7 of 13,
-# t = 3.61 s, 19.7 mm, 2.24 h of CPU) for the end of the session; it resumes from its
-# checkpoint. It carried every increment to 125 kPa: stage ends 5.12, 7.46, 10.15, 12.19 and
-# 13.65 mm at 25-125 kPa (docs/regression.md, "the paper-scale footings with rain_through").
+# Run time, measured (sessions 14-15, binary 0754e4b, with N = 0's 34-layer bed from the deposit
+# cache): the preparation (one layer rained through each grid) took 1.6 min, porosity 0.4141. The
+# stages ran at 55-67 DE steps/s on one thread beside N = 1 (15-18 ms of CPU per DE step) to
+# t = 3.61 s (in the 150 kPa increment, 2.24 h of CPU), then resumed with two threads (bitwise the
+# same, about 105 steps/s). End to end: 14,079 s wall and 14,255 s CPU over 2 processes, 808,181
+# DE steps of stages; the run ended by footing.max_settlement after the 250 kPa increment (11 of
+# 13 stages). It carried every increment, with no failure under pressure control (q_u: none):
+# stage ends 5.12, 7.46, 10.15, 12.19, 13.65, 21.92, 26.56, 28.36, 29.81 and 31.73 mm at
+# 25-250 kPa (docs/regression.md, "the paper-scale footings with rain_through"). The curve ships
+# as cases/reference/footing_N2_20xD50.csv.
 # Without the cache, add N = 0's preparation, about 2.2 h of CPU.
 # Run: bash scripts/run_paper_footings.sh runs the three cases, one thread each, with a
 # checkpoint every 10 minutes (run it again after any stop: it resumes) and one deposit cache:
@@ -218,3 +221,8 @@ outputs:
            layer0_max_deflection, layer0_max_tension, layer1_max_deflection, layer1_max_tension]
   stress_cells:                  # Fig. 14: under the footing centre, 19 mm (B/4) cells to 0.3 m (4 B)
     - {name: centre_column, point: [0.55, 0.040909, 0.9], direction: [0, 0, -1], size: 0.019, width: 0.076, count: 16}
+references:
+  # This case at the paper's resolution, its own run (the header of the file says which): the
+  # error of a run of this case against it is reported, not checked.
+  - {name: paper_resolution, file: reference/footing_N2_20xD50.csv, x: stage, y: footing_settlement,
+     model_points: stage_ends}

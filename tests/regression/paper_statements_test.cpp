@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -150,32 +151,32 @@ TEST(FootingStatements, UpperLayerDeflectsAndStretchesMore) {
   }
 }
 
-/// The three footing runs, checked to load in the same stages to the same pressures. A run that
-/// ended at footing.max_settlement (a failed footing) has fewer stages: the loading stages all
-/// three ran are the ones compared.
+/// The three footing runs. The paper compares them "at the same pressure": the loading stages
+/// compared are those every run of the comparison ended holding N = 1's pressure (within 5 %:
+/// the servo holds its target to 2 %). A run that failed in a stage (its pressure fell: the
+/// paper-scale N = 0 ended its 75 kPa increment at 57.7 kPa, 36 mm) or ended before it
+/// (footing.max_settlement) stops that comparison there; the dropped stages are printed.
 struct FootingRuns {
   OutputFile n0{run_output("footing_N0")}, n1{run_output("footing_N1")}, n2{run_output("footing_N2")};
-  std::vector<std::size_t> loads = common_loads();
 
-  std::vector<std::size_t> common_loads() const {
-    const std::size_t ran = std::min({stage_ends(n0, "stage").value.size(), stage_ends(n1, "stage").value.size(),
-                                      stage_ends(n2, "stage").value.size()});
+  std::vector<std::size_t> held_loads(const std::vector<const OutputFile*>& runs) const {
+    const StageEnds q1 = stage_ends(n1, "footing_pressure");
+    std::vector<StageEnds> q;
+    for (const OutputFile* r : runs) q.push_back(stage_ends(*r, "footing_pressure"));
     std::vector<std::size_t> out;
-    for (std::size_t k : loading_stage_ends(n1))
-      if (k < ran) out.push_back(k);
+    for (std::size_t k : loading_stage_ends(n1)) {
+      const bool held = std::all_of(q.begin(), q.end(), [&](const StageEnds& e) {
+        return k < e.value.size() && std::abs(e.value[k] - q1.value[k]) <= 0.05 * q1.value[k];
+      });
+      if (!held) {
+        std::cout << "stages from " << k << " on not compared: a run did not hold " << q1.value[k] << " Pa there\n";
+        break;
+      }
+      out.push_back(k);
+    }
     return out;
   }
 };
-
-void expect_same_loading(const FootingRuns& r) {
-  ASSERT_GE(r.loads.size(), 2u) << "the footing runs share fewer than two loading stages";
-  const StageEnds q0 = stage_ends(r.n0, "footing_pressure"), q1 = stage_ends(r.n1, "footing_pressure"),
-                  q2 = stage_ends(r.n2, "footing_pressure");
-  for (std::size_t k : r.loads) {  // the servo holds each target to its tolerance (2 %)
-    ASSERT_NEAR(q0.value[k], q1.value[k], 0.05 * q1.value[k]) << "stage " << k << ": N = 0 and N = 1 pressures differ";
-    ASSERT_NEAR(q2.value[k], q1.value[k], 0.05 * q1.value[k]) << "stage " << k << ": N = 2 and N = 1 pressures differ";
-  }
-}
 
 // §4.2, Fig. 11: "N = 2 settles less than N = 1, which settles less than N = 0, at the same
 // pressure". KNOWN MISS, registered WILL_FAIL in CMakeLists.txt. The CI runs (n = 1, seed 6,
@@ -189,10 +190,11 @@ void expect_same_loading(const FootingRuns& r) {
 // pass; drop WILL_FAIL once it holds.
 TEST(FootingSettlementOrder, MoreGridLayersSettleLess) {
   const FootingRuns r;
-  ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
+  const std::vector<std::size_t> loads = r.held_loads({&r.n0, &r.n1, &r.n2});
+  ASSERT_GE(loads.size(), 2u) << "the three footing runs held the same pressure in fewer than two stages";
   const StageEnds s0 = stage_ends(r.n0, "footing_settlement"), s1 = stage_ends(r.n1, "footing_settlement"),
                   s2 = stage_ends(r.n2, "footing_settlement");
-  for (std::size_t k : r.loads) {
+  for (std::size_t k : loads) {
     EXPECT_LT(s1.value[k], s0.value[k]) << "stage " << k << ": N = 1 " << s1.value[k] << " m, N = 0 " << s0.value[k] << " m";
     EXPECT_LT(s2.value[k], s1.value[k]) << "stage " << k << ": N = 2 " << s2.value[k] << " m, N = 1 " << s1.value[k] << " m";
   }
@@ -208,10 +210,11 @@ TEST(FootingSettlementOrder, MoreGridLayersSettleLess) {
 // against 0.76 / 2.37 MPa). Drop WILL_FAIL once it holds.
 TEST(FootingGridOrder, OneGridDeflectsAndStretchesMoreThanTwo) {
   const FootingRuns r;
-  ASSERT_NO_FATAL_FAILURE(expect_same_loading(r));
+  const std::vector<std::size_t> loads = r.held_loads({&r.n1, &r.n2});
+  ASSERT_GE(loads.size(), 2u) << "the N = 1 and 2 runs held the same pressure in fewer than two stages";
   const StageEnds d1 = stage_ends(r.n1, "layer0_max_deflection"), d2 = stage_ends(r.n2, "layer0_max_deflection");
   const StageEnds t1 = stage_ends(r.n1, "layer0_max_tension"), t2 = stage_ends(r.n2, "layer0_max_tension");
-  for (std::size_t k : r.loads) {
+  for (std::size_t k : loads) {
     EXPECT_GT(d1.value[k], d2.value[k]) << "stage " << k << ": deflection N = 1 " << d1.value[k] << " m, N = 2 " << d2.value[k] << " m";
     EXPECT_GT(t1.value[k], t2.value[k]) << "stage " << k << ": σ_xx N = 1 " << t1.value[k] << " Pa, N = 2 " << t2.value[k] << " Pa";
   }
