@@ -71,6 +71,12 @@ CorotatedElement corotate(const Hex8Coordinates& x, const Hex8Vector& u) {
   return corotate(relative_to_mean(x), hex8_centroid_gradients(x), u);
 }
 
+Hex8Vector corotated_force(const Hex8Matrix& k, const CorotatedElement& c) {
+  Hex8Vector f = k * c.local_displacement;
+  for (int a = 0; a < 8; ++a) f.segment<3>(3 * a) = c.rotation * f.segment<3>(3 * a).eval();
+  return f;
+}
+
 Hex8GaussStress rotate_gauss_stress(const Hex8GaussStress& local, const Mat3& r) {
   Hex8GaussStress s;
   for (int g = 0; g < 8; ++g) s.col(g) = voigt_of(r * tensor_of(local.col(g)) * r.transpose());
@@ -80,10 +86,7 @@ Hex8GaussStress rotate_gauss_stress(const Hex8GaussStress& local, const Mat3& r)
 Hex8Vector hex8_internal_force(const Hex8Coordinates& x, const Hex8Matrix& k, const Hex8Vector& u,
                                Kinematics kinematics) {
   if (kinematics == Kinematics::kSmallStrain) return k * u;
-  const CorotatedElement c = checked_corotation(x, u);
-  Hex8Vector f = k * c.local_displacement;
-  for (int a = 0; a < 8; ++a) f.segment<3>(3 * a) = c.rotation * f.segment<3>(3 * a);
-  return f;
+  return corotated_force(k, checked_corotation(x, u));
 }
 
 Hex8GaussStress hex8_gauss_stress(const Hex8Coordinates& x, const Mat6& d, const Hex8Vector& u,

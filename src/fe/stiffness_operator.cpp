@@ -233,9 +233,7 @@ void StiffnessOperator::corotational_forces(const Eigen::VectorXd& u, Eigen::Vec
     const auto m = static_cast<std::size_t>(matrix_of_element_[static_cast<std::size_t>(e)]);
     const CorotatedElement r = corotate(element_relative_[m], element_gradients_[m], ue);
     if (!r.rotation.allFinite()) inverted = std::max(inverted, e);
-    Eigen::Map<Hex8Vector> out(slots + 24 * e);
-    out.noalias() = element_matrices_[m] * r.local_displacement;
-    for (int a = 0; a < 8; ++a) out.segment<3>(3 * a) = r.rotation * out.segment<3>(3 * a).eval();
+    Eigen::Map<Hex8Vector>(slots + 24 * e) = corotated_force(element_matrices_[m], r);
   }
   if (inverted >= 0)
     throw InstabilityError("corotational hex8: element " + std::to_string(inverted) +

@@ -47,6 +47,9 @@ CorotatedElement corotate(const Hex8Coordinates& relative, const Hex8ShapeGradie
 /// The same from the reference coordinates themselves (computes the relative ones and gradients).
 CorotatedElement corotate(const Hex8Coordinates& x, const Hex8Vector& u);
 
+/// Element forces in the global frame [N]: R (K_e u')_a for every node a.
+Hex8Vector corotated_force(const Hex8Matrix& k, const CorotatedElement& c);
+
 /// x − its column mean (the coordinates relative to the element's node centroid) [m].
 Hex8Coordinates relative_to_mean(const Hex8Coordinates& x);
 
