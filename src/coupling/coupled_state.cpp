@@ -8,15 +8,7 @@ namespace fedem::coupling {
 CoupledState CoupledSolver::save_state() const {
   FEDEM_VERIFY(initialized_, "CoupledSolver::save_state: initialize() first");
   CoupledState s;
-  const auto records = contacts_.records();
-  s.contacts.assign(records.begin(), records.end());
-  s.contact_statistics = contacts_.statistics();
-  s.node_positions_binned = node_x_binned_;
-  s.position_at_search = position_at_search_;
-  s.interface_force = interface_force_;
-  s.substeps = n_;
-  s.searches = searches_;
-  s.narrow_phase_passes = narrow_passes_;
+  save_fields(*this, s);
   return s;
 }
 
@@ -36,8 +28,8 @@ void CoupledSolver::restore_state(const CoupledState& s) {
         c.patch < 0 || c.patch >= facets_.patch_count())
       throw InputError("coupled state: a facet contact names a sphere, quad or patch this scene does not have");
 
+  restore_fields(*this, s);
   // Node positions and velocities from the restored FE solver; drift against the binned ones.
-  node_x_binned_ = s.node_positions_binned;
   load_fe_state();
   // The grid as it was binned: every facet at the binned node positions (update_broad_phase
   // refreshes them all before binning), then the facets at the current positions.
@@ -45,14 +37,8 @@ void CoupledSolver::restore_state(const CoupledState& s) {
   grid_.build(facets_, cell_, margin_);
   refresh_all_facets();
   // The candidates of the last search, then the contacts found with them.
-  position_at_search_ = s.position_at_search;
   collect_candidates();
   contacts_.restore(s.contacts, s.contact_statistics, active_);
-
-  interface_force_ = s.interface_force;
-  n_ = s.substeps;
-  searches_ = s.searches;
-  narrow_passes_ = s.narrow_phase_passes;
 }
 
 }  // namespace fedem::coupling

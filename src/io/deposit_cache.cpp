@@ -31,7 +31,9 @@ DepositCache::DepositCache(std::filesystem::path folder) : folder_(std::move(fol
 }
 
 std::filesystem::path DepositCache::file(const std::string& key, int layers) const {
-  return folder_ / ("deposit-" + fnv1a_hex(key) + "-" + std::to_string(layers) + ".h5");
+  // Beds of another file layout are not found (they stay for the fedem that wrote them).
+  return folder_ / ("deposit-" + fnv1a_hex(key) + "-layout" + std::to_string(kStateFileLayout) + "-" +
+                    std::to_string(layers) + ".h5");
 }
 
 std::optional<scene::DepositProgress> DepositCache::find(const std::string& key, int max_layers) const {

@@ -146,6 +146,10 @@ class CoupledSolver {
   /// states; this solver must have been initialised on the same scene. Throws InputError when
   /// the state does not fit it (particle or node count, contacts of inactive spheres).
   void restore_state(const CoupledState& state);
+  /// The fields of a CoupledState, each with the member it is saved from: f(name,
+  /// &CoupledState::field, &CoupledSolver::member or rebuilt(...)) (fedem/core/saved_fields.hpp).
+  template <class F>
+  static constexpr void state_fields(F&& f);
 
  private:
   void choose_steps();

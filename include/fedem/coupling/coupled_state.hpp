@@ -14,7 +14,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "fedem/core/saved_fields.hpp"
 #include "fedem/core/types.hpp"
+#include "fedem/coupling/coupled_solver.hpp"
 #include "fedem/coupling/facet_contacts.hpp"
 
 namespace fedem::coupling {
@@ -31,5 +33,22 @@ struct CoupledState {
   long searches = 0;                          ///< broad-phase searches so far
   long narrow_phase_passes = 0;
 };
+
+template <class F>
+constexpr void CoupledSolver::state_fields(F&& f) {
+  using S = CoupledState;
+  using C = CoupledSolver;
+  // restore_state hands the contacts to the contact list once the candidates are rebuilt.
+  f("contacts", &S::contacts,
+    rebuilt([](const C& c) { return std::vector<FacetContactRecord>(c.contacts_.records().begin(), c.contacts_.records().end()); }));
+  f("contact_statistics", &S::contact_statistics, rebuilt([](const C& c) { return c.contacts_.statistics(); }));
+  f("node_positions_binned", &S::node_positions_binned, &C::node_x_binned_);
+  f("position_at_search", &S::position_at_search, &C::position_at_search_);
+  f("interface_force", &S::interface_force, &C::interface_force_);
+  f("substeps", &S::substeps, &C::n_);
+  f("searches", &S::searches, &C::searches_);
+  f("narrow_phase_passes", &S::narrow_phase_passes, &C::narrow_passes_);
+}
+static_assert(lists_every_state_member<CoupledSolver, CoupledState>());
 
 }  // namespace fedem::coupling

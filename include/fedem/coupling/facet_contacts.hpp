@@ -63,7 +63,25 @@ struct FacetContactRecord {
   double normal_force = 0.0;   ///< |F_N| [N]
   double kn = 0.0, kt = 0.0;   ///< K_N, K_T of the contact [N/m]
   de::ContactHistory history;  ///< shear force, rolling angle, normal after this step
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("sphere", &FacetContactRecord::sphere);
+    f("patch", &FacetContactRecord::patch);
+    f("quad", &FacetContactRecord::quad);
+    f("xi", &FacetContactRecord::xi);
+    f("eta", &FacetContactRecord::eta);
+    f("normal", &FacetContactRecord::normal);
+    f("overlap", &FacetContactRecord::overlap);
+    f("point", &FacetContactRecord::point);
+    f("force", &FacetContactRecord::force);
+    f("normal_force", &FacetContactRecord::normal_force);
+    f("kn", &FacetContactRecord::kn);
+    f("kt", &FacetContactRecord::kt);
+    f("history", &FacetContactRecord::history);
+  }
 };
+static_assert(lists_every_member<FacetContactRecord>());
 
 /// Counts of the last evaluation.
 struct FacetContactStatistics {
@@ -72,7 +90,15 @@ struct FacetContactStatistics {
   /// max over spheres of Σ_c [max(K_N/m, K_T (1/m + r²/I)) + K_r/I] [1/s²]: the facet
   /// contacts' share of the DE stability bound (each counted like a wall contact).
   double max_lambda = 0.0;
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("contacts", &FacetContactStatistics::contacts);
+    f("max_overlap_ratio", &FacetContactStatistics::max_overlap_ratio);
+    f("max_lambda", &FacetContactStatistics::max_lambda);
+  }
 };
+static_assert(lists_every_member<FacetContactStatistics>());
 
 class FacetContactList {
  public:

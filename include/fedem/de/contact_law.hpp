@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fedem/core/saved_fields.hpp"
 #include "fedem/core/types.hpp"
 
 namespace fedem::de {
@@ -37,7 +38,15 @@ struct ContactHistory {
   Vec3 shear_force = Vec3::Zero();    ///< F_T on A [N], in the tangent plane of `normal`
   Vec3 rolling_angle = Vec3::Zero();  ///< θ_r [rad], in the tangent plane of `normal`
   Vec3 normal = Vec3::Zero();         ///< normal of the previous step (zero: new contact)
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("shear_force", &ContactHistory::shear_force);
+    f("rolling_angle", &ContactHistory::rolling_angle);
+    f("normal", &ContactHistory::normal);
+  }
 };
+static_assert(lists_every_member<ContactHistory>());
 
 /// What the law returns for A.
 struct ContactResponse {

@@ -30,7 +30,19 @@ struct ContactList {
   /// normal stiffness of pairs present in both (a linear merge of two sorted lists); forces and
   /// torques restart at zero.
   void rebuild(std::vector<Index>&& new_a, std::vector<Index>&& new_b);
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("a", &ContactList::a);
+    f("b", &ContactList::b);
+    f("history", &ContactList::history);
+    f("force", &ContactList::force);
+    f("torque_a", &ContactList::torque_a);
+    f("torque_b", &ContactList::torque_b);
+    f("normal_stiffness", &ContactList::normal_stiffness);
+  }
 };
+static_assert(lists_every_member<ContactList>());
 
 /// Contacts sorted by (a, b) make the contacts in which particle i is A the contiguous range
 /// [first[i], first[i + 1]): fill `first` (size particle_count + 1) from the sorted `a`.

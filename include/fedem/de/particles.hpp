@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fedem/core/saved_fields.hpp"
 #include "fedem/core/types.hpp"
 
 namespace fedem::de {
@@ -43,7 +44,23 @@ struct ParticleSet {
   void reorder(const std::vector<Index>& order);
   /// Remove all particles.
   void clear();
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("position", &ParticleSet::position);
+    f("velocity", &ParticleSet::velocity);
+    f("angular_velocity", &ParticleSet::angular_velocity);
+    f("force", &ParticleSet::force);
+    f("torque", &ParticleSet::torque);
+    f("radius", &ParticleSet::radius);
+    f("mass", &ParticleSet::mass);
+    f("inertia", &ParticleSet::inertia);
+    f("material", &ParticleSet::material);
+    f("flags", &ParticleSet::flags);
+    f("id", &ParticleSet::id);
+  }
 };
+static_assert(lists_every_member<ParticleSet>());
 
 /// Mass and inertia of a solid sphere of radius r and density rho.
 inline double sphere_mass(double r, double rho) { return rho * (4.0 / 3.0) * 3.14159265358979323846 * r * r * r; }

@@ -42,7 +42,15 @@ struct ContactStatistics {
   Index pair_contacts = 0;      ///< touching particle-particle pairs
   Index wall_contacts = 0;      ///< touching particle-wall pairs
   double max_overlap_ratio = 0; ///< max Δ_N / min(r_A, r_B)
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("pair_contacts", &ContactStatistics::pair_contacts);
+    f("wall_contacts", &ContactStatistics::wall_contacts);
+    f("max_overlap_ratio", &ContactStatistics::max_overlap_ratio);
+  }
 };
+static_assert(lists_every_member<ContactStatistics>());
 
 /// Per-particle loads of a step besides the contacts and gravity, in the global frame: force [N]
 /// and moment about the centre [N m], one entry per particle (particles().size() each). A
@@ -130,6 +138,10 @@ class Solver {
   [[nodiscard]] SolverState save_state() const;
   /// Continue from a saved state; the materials must be those of the saved scene.
   void restore_state(const SolverState& state);
+  /// The fields of a SolverState, each with the member it is saved from: f(name,
+  /// &SolverState::field, &Solver::member or computed(...)) (fedem/core/saved_fields.hpp).
+  template <class F>
+  static constexpr void state_fields(F&& f);
 
  private:
   /// Reductions of the integration pass.

@@ -1,5 +1,6 @@
 #pragma once
 /// Critical time step of the DE system (leapfrog is stable for Δt < 2/√λ_max).
+#include "fedem/core/saved_fields.hpp"
 #include "fedem/core/types.hpp"
 
 namespace fedem::de {
@@ -16,7 +17,16 @@ struct TimeStepReport {
   double safety = 0.0;     ///< Δt / bound requested by the settings (automatic mode)
   bool automatic = true;   ///< Δt follows the bound (true) or was fixed by the user
   [[nodiscard]] double ratio() const { return bound > 0.0 ? step / bound : 0.0; }
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("step", &TimeStepReport::step);
+    f("bound", &TimeStepReport::bound);
+    f("safety", &TimeStepReport::safety);
+    f("automatic", &TimeStepReport::automatic);
+  }
 };
+static_assert(lists_every_member<TimeStepReport>());
 
 /// Upper bound on λ_max(M⁻¹K) of the linearised contact network, returned as 2/√λ_max [s].
 ///

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "fedem/core/saved_fields.hpp"
 #include "fedem/core/types.hpp"
 
 namespace fedem::de {
@@ -90,6 +91,29 @@ struct Wall {
     const Vec3 d = x - point;
     return std::abs(d.dot(axis)) <= half_u + margin && std::abs(d.dot(normal.cross(axis))) <= half_v + margin;
   }
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f(kNotSaved, &Wall::name);  // the case's: a saved wall takes the name of the case's wall at its place
+    f("point", &Wall::point);
+    f("normal", &Wall::normal);
+    f("material", &Wall::material);
+    f("control", &Wall::control);
+    f("velocity", &Wall::velocity);
+    f("axis", &Wall::axis);
+    f("half_u", &Wall::half_u);
+    f("half_v", &Wall::half_v);
+    f("thickness", &Wall::thickness);
+    f("target_stress", &Wall::target_stress);
+    f("area", &Wall::area);
+    f("servo_relaxation", &Wall::servo_relaxation);
+    f("max_speed", &Wall::max_speed);
+    f("force", &Wall::force);
+    f("contact_stiffness", &Wall::contact_stiffness);
+    f("contact_count", &Wall::contact_count);
+    f("displacement", &Wall::displacement);
+  }
 };
+static_assert(lists_every_member<Wall>());
 
 }  // namespace fedem::de

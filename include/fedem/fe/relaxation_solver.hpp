@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "fedem/core/saved_fields.hpp"
 #include "fedem/core/types.hpp"
 #include "fedem/fe/elastic_material.hpp"
 #include "fedem/fe/hex8_element.hpp"
@@ -111,6 +112,27 @@ struct ProfilePoint {
 
 using DofMask = std::array<bool, 3>;  ///< which of x, y, z a constraint holds
 inline constexpr DofMask kAllDofs{true, true, true};
+
+/// Where a constraint group stands in its prescribed motion (RelaxationSolver::move_constraint).
+struct ConstraintMotion {
+  Vec3 offset = Vec3::Zero();     ///< moved so far [m]
+  Vec3 start = Vec3::Zero();      ///< offset when the motion in progress began [m]
+  Vec3 increment = Vec3::Zero();  ///< the motion in progress [m]
+  double length = 0.0;            ///< |increment| [m]
+  double remaining = 0.0;         ///< distance still to move [m]
+  double speed = 0.0;             ///< [m/s]
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("offset", &ConstraintMotion::offset);
+    f("start", &ConstraintMotion::start);
+    f("increment", &ConstraintMotion::increment);
+    f("length", &ConstraintMotion::length);
+    f("remaining", &ConstraintMotion::remaining);
+    f("speed", &ConstraintMotion::speed);
+  }
+};
+static_assert(lists_every_member<ConstraintMotion>());
 
 struct RelaxationState;  // fedem/fe/relaxation_state.hpp
 
@@ -192,17 +214,15 @@ class RelaxationSolver {
   [[nodiscard]] RelaxationState save_state() const;
   /// Continue from a saved state; the solver must have been built and constrained as the saved one.
   void restore_state(const RelaxationState& state);
+  /// The fields of a RelaxationState, each with the member it is saved from: f(name,
+  /// &RelaxationState::field, &RelaxationSolver::member or computed(...)).
+  template <class F>
+  static constexpr void state_fields(F&& f);
 
  private:
-  struct ConstraintGroup {
+  struct ConstraintGroup : ConstraintMotion {
     std::vector<Index> nodes;
     DofMask dofs{};
-    Vec3 offset = Vec3::Zero();     ///< moved so far [m]
-    Vec3 start = Vec3::Zero();      ///< offset when the motion in progress began [m]
-    Vec3 increment = Vec3::Zero();  ///< the motion in progress [m]
-    double length = 0.0;            ///< |increment| [m]
-    double remaining = 0.0;         ///< distance still to move [m]
-    double speed = 0.0;             ///< [m/s]
   };
 
   void prepare();  // masses, bound, step and constraint lists after a change

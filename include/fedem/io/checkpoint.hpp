@@ -16,6 +16,10 @@
 
 namespace fedem::io {
 
+/// Layout of checkpoint and deposit-bed files (the solvers' state field lists): a file of
+/// another layout is refused; a deposit cache keeps the beds of each layout apart.
+inline constexpr long kStateFileLayout = 2;
+
 /// Run time up to a checkpoint, over all the run's processes (a resumed run adds its own).
 struct RunTime {
   double wall_seconds = 0.0;  ///< [s]

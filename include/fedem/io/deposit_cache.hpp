@@ -5,13 +5,15 @@
 /// with a cache the first of them to rain a layer stores the bed, and the others start from it.
 ///
 /// The bed of key K (scene::deposit_bed_key) after k layers is the file
-/// `deposit-<64-bit FNV-1a of K, hex>-<k>.h5`; it holds K itself, which a lookup compares, so that
-/// a hash collision cannot reuse another deposit's bed. A bed is never replaced. The key names
+/// `deposit-<64-bit FNV-1a of K, hex>-layout<L>-<k>.h5` (L = kStateFileLayout: a bed of another
+/// file layout is not found); it holds K itself, which a lookup compares, so that a hash
+/// collision cannot reuse another deposit's bed. A bed is never replaced. The key names
 /// the fedem version: after changing the DE code without changing the version, empty the folder.
 #include <filesystem>
 #include <optional>
 #include <string>
 
+#include "fedem/io/checkpoint.hpp"
 #include "fedem/scene/sample_preparation.hpp"
 
 namespace fedem::io {

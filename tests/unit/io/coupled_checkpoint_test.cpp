@@ -2,8 +2,11 @@
 // saved to a checkpoint file, read back and restored into a freshly built scene continues bit
 // for bit as the uninterrupted run (particles, FE nodes, facet contacts with their histories,
 // every recorded series value). The saved facet contact histories are shown to matter: a
-// restore with them zeroed ends elsewhere.
+// restore with them zeroed ends elsewhere. Every field of the three solver states survives the
+// file bit for bit, a file of another layout is refused, and the field lists' guard sees a
+// member missing from a list.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "fedem/core/error.hpp"
+#include "fedem/core/saved_fields.hpp"
 #include "fedem/io/case_loader.hpp"
 #include "fedem/io/checkpoint.hpp"
 #include "fedem/scene/scene.hpp"
@@ -245,6 +249,120 @@ TEST(CoupledCheckpoint, SampleSetupBuildsTheResumedSceneAndIsRequiredByIt) {
   scene::Scene built(cc.description);
   EXPECT_NO_THROW(fedem::io::restore_checkpoint(built, old));
   EXPECT_THROW((void)fedem::io::resume_scene(cc.description, old), fedem::InputError);
+}
+
+// ---- Field lists ----------------------------------------------------------------------------
+
+/// A record whose list forgets a member.
+struct ThreeMembers {
+  int count = 0;
+  double value = 0.0;
+  std::vector<Vec3> points;
+
+  template <class F>
+  static constexpr void saved_fields(F&& f) {
+    f("count", &ThreeMembers::count);
+    f("value", &ThreeMembers::value);
+  }
+};
+
+TEST(SavedFields, TheGuardSeesAMemberMissingFromAList) {
+  EXPECT_EQ(fedem::member_count<ThreeMembers>(), 3u);
+  EXPECT_EQ(fedem::listed_count<ThreeMembers>(), 2u);
+  EXPECT_FALSE(fedem::lists_every_member<ThreeMembers>());
+  EXPECT_EQ(fedem::member_count<fedem::de::ParticleSet>(), 11u);  // its eleven arrays
+  EXPECT_TRUE(fedem::lists_every_member<fedem::de::Wall>());      // its name listed as not saved
+}
+
+/// Where two saved values first differ in their bits ("" when identical), walking the lists.
+template <class T>
+std::string first_difference(const std::string& path, const T& a, const T& b);
+
+template <class T>
+std::string record_difference(const std::string& path, const T& a, const T& b) {
+  std::string d;
+  T::saved_fields([&](auto name, auto m) {
+    if constexpr (fedem::is_saved<decltype(name)>)
+      if (d.empty()) d = first_difference(path + "/" + name, a.*m, b.*m);
+  });
+  return d;
+}
+
+template <class T>
+std::string first_difference(const std::string& path, const T& a, const T& b) {
+  if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+    return std::memcmp(&a, &b, sizeof a) == 0 ? "" : path;
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    return same_bits(a, b) ? "" : path;
+  } else if constexpr (std::is_same_v<T, Eigen::VectorXd>) {
+    if (a.size() != b.size()) return path + " (size)";
+    return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0 ? "" : path;
+  } else if constexpr (requires { T::saved_fields([](auto, auto) {}); }) {
+    return record_difference(path, a, b);
+  } else {
+    if (a.size() != b.size()) return path + " (size)";
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string d = first_difference(path + "[" + std::to_string(i) + "]", a[i], b[i]);
+      if (!d.empty()) return d;
+    }
+    return "";
+  }
+}
+
+template <class Solver, class State>
+std::string state_difference(const std::string& name, const State& a, const State& b) {
+  std::string d;
+  Solver::state_fields([&](const char* field, auto m, const auto&) {
+    if (d.empty()) d = first_difference(name + "/" + field, a.*m, b.*m);
+  });
+  return d;
+}
+
+TEST(CoupledCheckpointFile, KeepsEveryFieldOfTheThreeSolverStatesBitwise) {
+  CoupledCase c;
+  scene::Scene s(c.description);
+  MemoryRecorder rec;
+  scene::StageRunner runner(s, rec);
+  ASSERT_EQ(runner.run(nullptr, {}, 1600), scene::StageRunner::Outcome::kInterrupted);
+  const fedem::io::Checkpoint saved = fedem::io::make_checkpoint(s, runner.state());
+  ASSERT_TRUE(saved.de && saved.fe && saved.coupled);
+  ASSERT_FALSE(saved.coupled->contacts.empty());
+  ASSERT_FALSE(saved.de->walls.empty());
+  fedem::io::write_checkpoint(c.file("all.h5.checkpoint"), saved);
+  const fedem::io::Checkpoint read = fedem::io::read_checkpoint(c.file("all.h5.checkpoint"), c.description);
+  ASSERT_TRUE(read.de && read.fe && read.coupled);
+  EXPECT_EQ(state_difference<fedem::de::Solver>("de", *saved.de, *read.de), "");
+  EXPECT_EQ(state_difference<fedem::fe::RelaxationSolver>("fe", *saved.fe, *read.fe), "");
+  EXPECT_EQ(state_difference<fedem::coupling::CoupledSolver>("coupled", *saved.coupled, *read.coupled), "");
+  for (std::size_t k = 0; k < saved.de->walls.size(); ++k) EXPECT_EQ(read.de->walls[k].name, saved.de->walls[k].name);
+  // The comparison sees a changed bit.
+  fedem::io::Checkpoint changed = read;
+  changed.coupled->contacts.back().history.rolling_angle.x() += 1e-300;
+  EXPECT_NE(state_difference<fedem::coupling::CoupledSolver>("coupled", *saved.coupled, *changed.coupled), "");
+}
+
+TEST(CoupledCheckpointFile, RefusesAFileOfAnotherLayoutAndSaysWhatToDo) {
+  CoupledCase c;
+  scene::Scene s(c.description);
+  MemoryRecorder rec;
+  scene::StageRunner runner(s, rec);
+  ASSERT_EQ(runner.run(nullptr, {}, 200), scene::StageRunner::Outcome::kInterrupted);
+  const std::string path = c.file("old.h5.checkpoint");
+  fedem::io::write_checkpoint(path, fedem::io::make_checkpoint(s, runner.state()));
+  {  // as a file of the previous layout, which had no layout attribute
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Adelete(f, "layout"), 0);
+    H5Fclose(f);
+  }
+  try {
+    (void)fedem::io::read_checkpoint(path, c.description);
+    ADD_FAILURE() << "a checkpoint of another layout was read";
+  } catch (const fedem::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("file layout 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("without --resume"), std::string::npos) << m;
+  }
 }
 
 }  // namespace
